@@ -1,0 +1,2 @@
+add_executable(bench_euler_maruyama euler_maruyama.cpp)
+target_link_libraries(bench_euler_maruyama PRIVATE escapade::escapade)

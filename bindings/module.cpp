@@ -1,0 +1,213 @@
+// escapade._core: the library to Python, results as numpy arrays. Long runs release the GIL.
+#include "escapade/mc/ensemble.hpp"
+#include "escapade/mc/statistics.hpp"
+#include "escapade/rng/normal_stream.hpp"
+#include "escapade/version.hpp"
+
+#include <pybind11/complex.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <map>
+#include <stdexcept>
+
+namespace py = pybind11;
+using namespace escapade;
+
+namespace {
+
+py::array_t<double> state_array(const State& y) {
+  py::array_t<double> a(2);
+  a.mutable_at(0) = y[0];
+  a.mutable_at(1) = y[1];
+  return a;
+}
+
+py::dict orbit_dict(const PeriodicOrbit& o) {
+  py::array_t<std::complex<double>> mu(2);
+  mu.mutable_at(0) = o.multipliers[0];
+  mu.mutable_at(1) = o.multipliers[1];
+  py::array_t<double> m({2, 2});
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) m.mutable_at(i, j) = o.monodromy(i, j);
+  py::dict d;
+  d["section_point"] = state_array(o.y0);
+  d["monodromy"] = m;
+  d["multipliers"] = mu;
+  d["stability"] = to_string(o.stability);
+  d["amplitude"] = o.amplitude;
+  d["max_abs_x"] = o.max_abs_x;
+  d["residual"] = o.residual;
+  return d;
+}
+
+StartAttractor parse_start(const std::string& s) {
+  if (s == "high") return StartAttractor::high;
+  if (s == "low") return StartAttractor::low;
+  throw std::invalid_argument("start must be 'high' or 'low', not '" + s + "'");
+}
+
+EnsembleSettings settings(double sigma, std::uint32_t trials, std::int64_t periods, double dt, std::uint64_t seed,
+                          int threads, std::uint32_t first_trial) {
+  EnsembleSettings s;
+  s.sigma = sigma;
+  s.trials = trials;
+  s.periods = periods;
+  s.dt = dt;
+  s.seed = seed;
+  s.threads = threads;
+  s.first_trial = first_trial;
+  return s;
+}
+
+py::dict problem_dict(const EscapeProblem& p) {
+  py::dict d;
+  d["high"] = orbit_dict(p.attractors.high);
+  d["low"] = orbit_dict(p.attractors.low);
+  d["saddle"] = orbit_dict(p.attractors.saddle);
+  d["start"] = to_string(p.start);
+  d["capture_center"] = state_array(p.detector.destination.center);
+  d["capture_radius"] = p.detector.destination.radius;
+  d["capture_safe"] = p.capture_check.safe;
+  d["divergence_bound"] = p.detector.divergence_bound;
+  return d;
+}
+
+py::dict ensemble(const Duffing& model, double sigma, std::uint32_t trials, std::int64_t periods, double dt,
+                  std::uint64_t seed, int threads, const std::string& start, double capture_radius,
+                  std::uint32_t first_trial) {
+  const EnsembleSettings s = settings(sigma, trials, periods, dt, seed, threads, first_trial);
+  validate(s, model);
+  EscapeProblem problem;
+  EnsembleRun run;
+  {
+    py::gil_scoped_release release;
+    problem = make_escape_problem(model, parse_start(start), capture_radius);
+    run = run_ensemble(problem, s);
+  }
+  const std::size_t n = run.trials.size();
+  py::array_t<std::uint32_t> trial(n);
+  py::array_t<std::uint8_t> outcome(n);
+  py::array_t<std::int64_t> when(n);
+  py::array_t<double> x(n), v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const TrialResult& t = run.trials[i];
+    trial.mutable_at(i) = t.trial;
+    outcome.mutable_at(i) = std::uint8_t(t.outcome);
+    when.mutable_at(i) = t.periods;
+    x.mutable_at(i) = t.x;
+    v.mutable_at(i) = t.v;
+  }
+  py::dict d;
+  d["trial"] = trial;
+  d["outcome"] = outcome;
+  d["periods"] = when;
+  d["x"] = x;
+  d["v"] = v;
+  d["dt_eff"] = run.grid.dt;
+  d["steps_per_period"] = run.grid.steps_per_period;
+  d["problem"] = problem_dict(problem);
+  return d;
+}
+
+py::dict replay(const Duffing& model, double sigma, std::uint32_t trial, std::int64_t periods, double dt,
+                std::uint64_t seed, const std::string& start, double capture_radius) {
+  const EnsembleSettings s = settings(sigma, 1, periods, dt, seed, 1, trial);
+  validate(s, model);
+  TrialReplay r;
+  {
+    py::gil_scoped_release release;
+    const EscapeProblem problem = make_escape_problem(model, parse_start(start), capture_radius);
+    r = replay_trial(problem, s, trial);
+  }
+  py::array_t<double> points({py::ssize_t(r.section_points.size()), py::ssize_t(2)});
+  for (std::size_t i = 0; i < r.section_points.size(); ++i) {
+    points.mutable_at(i, 0) = r.section_points[i][0];
+    points.mutable_at(i, 1) = r.section_points[i][1];
+  }
+  py::dict d;
+  d["outcome"] = to_string(r.result.outcome);
+  d["periods"] = r.result.periods;
+  d["section_points"] = points;
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "escapade: noise-induced transitions in periodically forced nonlinear oscillators";
+  m.attr("__version__") = version;
+
+  py::class_<Duffing>(m, "Duffing", "x'' + eta x' + alpha x + beta x^3 = F cos(Omega t) + sigma xi")
+      .def(py::init([](double eta, double alpha, double beta, double F, double Omega) {
+             return Duffing{eta, alpha, beta, F, Omega};
+           }),
+           py::arg("eta") = 0.009, py::arg("alpha") = 1.0, py::arg("beta") = -0.48, py::arg("F") = 0.007,
+           py::arg("Omega") = 0.9)
+      .def_readwrite("eta", &Duffing::eta)
+      .def_readwrite("alpha", &Duffing::alpha)
+      .def_readwrite("beta", &Duffing::beta)
+      .def_readwrite("F", &Duffing::F)
+      .def_readwrite("Omega", &Duffing::Omega)
+      .def_property_readonly("period", &Duffing::period)
+      .def("__repr__", [](const Duffing& d) {
+        return "Duffing(eta=" + py::repr(py::float_(d.eta)).cast<std::string>() +
+               ", alpha=" + py::repr(py::float_(d.alpha)).cast<std::string>() +
+               ", beta=" + py::repr(py::float_(d.beta)).cast<std::string>() +
+               ", F=" + py::repr(py::float_(d.F)).cast<std::string>() +
+               ", Omega=" + py::repr(py::float_(d.Omega)).cast<std::string>() + ")";
+      });
+
+  m.def(
+      "periodic_orbits",
+      [](const Duffing& model, int steps_per_period) {
+        ShootingOptions opt;
+        opt.steps_per_period = steps_per_period;
+        py::list out;
+        for (const PeriodicOrbit& o : find_period_one_orbits(model, opt)) out.append(orbit_dict(o));
+        return out;
+      },
+      py::arg("model"), py::arg("steps_per_period") = 2048,
+      "All period-1 orbits found by shooting from harmonic-balance guesses, sorted by amplitude.");
+
+  m.def(
+      "shoot",
+      [](const Duffing& model, py::array_t<double> guess, int steps_per_period) -> py::object {
+        if (guess.size() != 2) throw std::invalid_argument("guess must hold (x, v)");
+        ShootingOptions opt;
+        opt.steps_per_period = steps_per_period;
+        const auto o = shoot(model, State(guess.at(0), guess.at(1)), opt);
+        if (!o) return py::none();
+        return orbit_dict(*o);
+      },
+      py::arg("model"), py::arg("guess"), py::arg("steps_per_period") = 2048,
+      "Newton on the period map from a section point; None if it does not converge.");
+
+  m.def(
+      "attractors",
+      [](const Duffing& model, const std::string& start, double capture_radius) {
+        return problem_dict(make_escape_problem(model, parse_start(start), capture_radius));
+      },
+      py::arg("model"), py::arg("start") = "high", py::arg("capture_radius") = 0.0,
+      "The high and low attractors, the saddle, and the destination's capture ball; ValueError without bistability.");
+
+  m.def("run_ensemble", &ensemble, py::arg("model"), py::arg("sigma"), py::arg("trials") = 200,
+        py::arg("periods") = 5000, py::arg("dt") = 1e-4, py::arg("seed") = 1, py::arg("threads") = 0,
+        py::arg("start") = "high", py::arg("capture_radius") = 0.0, py::arg("first_trial") = 0,
+        "Monte Carlo escape trials; outcome codes 0 escaped, 1 censored, 2 diverged. Releases the GIL.");
+
+  m.def("replay_trial", &replay, py::arg("model"), py::arg("sigma"), py::arg("trial"), py::arg("periods") = 5000,
+        py::arg("dt") = 1e-4, py::arg("seed") = 1, py::arg("start") = "high", py::arg("capture_radius") = 0.0,
+        "One trial alone, with its section point after every period.");
+
+  m.def(
+      "normals",
+      [](std::uint64_t seed, std::uint32_t trial, std::uint64_t first_step, std::size_t count) {
+        py::array_t<double> out(count);
+        normals_for_trial(seed, trial, Stream::sde, first_step, count, out.mutable_data());
+        return out;
+      },
+      py::arg("seed"), py::arg("trial"), py::arg("first_step"), py::arg("count"),
+      "The standard normals that trial `trial` uses at steps first_step .. first_step+count-1.");
+}

@@ -1,0 +1,27 @@
+#pragma once
+// Machine-readable records of a run: every file carries the model, the noise, the scheme, the
+// seed and the version that made it.
+#include "escapade/mc/ensemble.hpp"
+#include "escapade/mc/statistics.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+#include <vector>
+
+namespace escapade {
+
+nlohmann::json to_json(const Duffing& model);
+nlohmann::json to_json(const PeriodicOrbit& orbit);
+nlohmann::json to_json(const EscapeProblem& problem);
+nlohmann::json to_json(const QuantileEstimate& q);
+nlohmann::json to_json(const RateEstimate& r);
+nlohmann::json to_json(const EscapeStatistics& s);
+
+// Everything that determines a run's numbers: model, noise, scheme, grid, seed, trials, version.
+nlohmann::json run_settings(const EscapeProblem& problem, const EnsembleSettings& settings, const StepGrid& grid);
+
+// One row per trial; the settings as '#' comment lines above the header (numpy and pandas skip them).
+void write_trials_csv(std::ostream& out, const std::vector<TrialResult>& trials, const nlohmann::json& settings);
+
+}  // namespace escapade

@@ -1,0 +1,83 @@
+#pragma once
+// One lockstep block of Monte Carlo trials: Euler-Maruyama from the start point, the escape
+// detector at every phase-0 section crossing, until each trial has escaped, diverged, or reached
+// the horizon. A trial's noise depends only on (seed, trial, step), so its result does not depend
+// on the block, the thread or the order it runs in.
+#include "escapade/poincare/escape_detector.hpp"
+#include "escapade/rng/normal_stream.hpp"
+#include "escapade/sde/euler_maruyama.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace escapade {
+
+struct TrialResult {
+  std::uint32_t trial = 0;
+  Outcome outcome = Outcome::censored;
+  // The escape period (escaped), the period the run-away was seen (diverged) or the horizon.
+  std::int64_t periods = 0;
+  double x = 0.0, v = 0.0;  // the section point at that period
+};
+
+// Called at every section crossing with the period count and the block's states; returning false
+// stops the block (cancellation). Lanes that have finished hold x = v = 0.
+struct NoObserver {
+  template <int Lanes>
+  bool operator()(std::int64_t, const double (&)[Lanes], const double (&)[Lanes], const bool (&)[Lanes]) const {
+    return true;
+  }
+};
+
+template <class Model, int Lanes, class Observer = NoObserver>
+void run_trial_block(const EulerMaruyama<Model>& em, const EscapeDetector& detector, const State& start,
+                     std::uint64_t seed, const std::uint32_t (&trial)[Lanes], std::int64_t horizon,
+                     TrialResult (&out)[Lanes], Observer&& observe = {}) {
+  constexpr int chunk_groups = 64;  // normals buffered 256 steps at a time (32 KiB for 16 lanes)
+  constexpr int chunk_steps = 4 * chunk_groups;
+  alignas(64) double z[chunk_steps * Lanes];
+  double x[Lanes], v[Lanes];
+  bool active[Lanes];
+  for (int l = 0; l < Lanes; ++l) {
+    x[l] = start[0];
+    v[l] = start[1];
+    active[l] = true;
+    out[l] = TrialResult{trial[l], Outcome::censored, horizon, 0.0, 0.0};
+  }
+  const std::int64_t n = em.grid.steps_per_period;
+  std::int64_t step = 0, buffered_until = 0;
+  int remaining = Lanes;
+  for (std::int64_t period = 1; period <= horizon && remaining > 0; ++period) {
+    const std::int64_t section = period * n;
+    while (step < section) {
+      if (step == buffered_until) {
+        fill_normals<Lanes>(seed, trial, Stream::sde, std::uint64_t(step / 4), chunk_groups, z);
+        buffered_until = step + chunk_steps;
+      }
+      const int count = int(std::min(section, buffered_until) - step);
+      em.template advance<Lanes>(x, v, step, count, z + (chunk_steps - (buffered_until - step)) * Lanes);
+      step += count;
+    }
+    for (int l = 0; l < Lanes; ++l) {
+      if (!active[l]) continue;
+      const bool escaped = detector.destination.contains(x[l], v[l]);
+      const bool diverged = !escaped && detector.diverged(x[l]);
+      if (escaped || diverged || period == horizon) {
+        out[l] = TrialResult{trial[l], escaped ? Outcome::escaped : diverged ? Outcome::diverged : Outcome::censored,
+                             period, x[l], v[l]};
+      }
+      if (escaped || diverged) {
+        active[l] = false;
+        x[l] = v[l] = 0.0;  // a finished lane keeps stepping in lockstep: keep it finite
+        --remaining;
+      }
+    }
+    if (!observe(period, x, v, active)) {  // cancelled: what was seen so far is censored here
+      for (int l = 0; l < Lanes; ++l)
+        if (active[l]) out[l] = TrialResult{trial[l], Outcome::censored, period, x[l], v[l]};
+      break;
+    }
+  }
+}
+
+}  // namespace escapade

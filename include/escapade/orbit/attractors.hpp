@@ -1,0 +1,84 @@
+#pragma once
+// The period-1 orbits of the forced Duffing oscillator at one Omega, and the bistable triple
+// (high-amplitude attractor, low-amplitude attractor, saddle) that the Monte Carlo escapes between.
+#include "escapade/orbit/shooting.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <optional>
+#include <vector>
+
+namespace escapade {
+
+// Single-term harmonic balance x = a cos(Omega t) + b sin(Omega t) of amplitude A: the section
+// point of that guess, with kappa = alpha - Omega^2 + 3/4 beta A^2 solving
+// kappa a + eta Omega b = F, -eta Omega a + kappa b = 0.
+inline State harmonic_balance_point(const Duffing& m, double A) {
+  const double kappa = m.alpha - m.Omega * m.Omega + 0.75 * m.beta * A * A, d = m.eta * m.Omega;
+  const double det = kappa * kappa + d * d;
+  const double a = m.F * kappa / det, b = m.F * d / det;
+  return {a, b * m.Omega};
+}
+
+// The amplitudes of the harmonic-balance solutions: the real positive roots s = A^2 of
+// (3/4 beta)^2 s^3 + 2 (alpha - Omega^2)(3/4 beta) s^2 + ((alpha - Omega^2)^2 + (eta Omega)^2) s - F^2.
+inline std::vector<double> harmonic_balance_amplitudes(const Duffing& m) {
+  const double k = m.alpha - m.Omega * m.Omega, c = 0.75 * m.beta;
+  std::vector<double> amplitudes;
+  if (c == 0.0) {
+    amplitudes.push_back(m.F / std::sqrt(k * k + m.eta * m.eta * m.Omega * m.Omega));
+    return amplitudes;
+  }
+  const double a2 = 2 * k * c / (c * c), a1 = (k * k + m.eta * m.eta * m.Omega * m.Omega) / (c * c),
+               a0 = -m.F * m.F / (c * c);
+  Eigen::Matrix3d companion;
+  companion << 0, 0, -a0, 1, 0, -a1, 0, 1, -a2;
+  const Eigen::Vector3cd roots = Eigen::EigenSolver<Eigen::Matrix3d>(companion, false).eigenvalues();
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(roots[i].imag()) < 1e-9 * std::abs(roots[i]) && roots[i].real() > 0.0)
+      amplitudes.push_back(std::sqrt(roots[i].real()));
+  std::sort(amplitudes.begin(), amplitudes.end());
+  return amplitudes;
+}
+
+// All distinct period-1 orbits Newton reaches from harmonic-balance guesses: the roots of the
+// cubic, then a scan of amplitudes up to the barrier (harmonic balance misplaces the strongly
+// nonlinear high branch, and may miss a branch near a fold). Sorted by amplitude.
+inline std::vector<PeriodicOrbit> find_period_one_orbits(const Duffing& m, const ShootingOptions& opt = {}) {
+  std::vector<State> guesses;
+  for (double A : harmonic_balance_amplitudes(m)) guesses.push_back(harmonic_balance_point(m, A));
+  const double top = std::isfinite(m.barrier()) ? m.barrier() : 2.0;
+  for (int i = 1; i <= 30; ++i) guesses.push_back(harmonic_balance_point(m, top * i / 31.0));
+  std::vector<PeriodicOrbit> orbits;
+  for (const State& g : guesses) {
+    const auto orbit = shoot(m, g, opt);
+    if (!orbit || !(orbit->max_abs_x < top)) continue;
+    const bool known = std::any_of(orbits.begin(), orbits.end(),
+                                   [&](const PeriodicOrbit& o) { return (o.y0 - orbit->y0).norm() < 1e-7; });
+    if (!known) orbits.push_back(*orbit);
+  }
+  std::sort(orbits.begin(), orbits.end(),
+            [](const PeriodicOrbit& a, const PeriodicOrbit& b) { return a.amplitude < b.amplitude; });
+  return orbits;
+}
+
+struct Attractors {
+  PeriodicOrbit high, low, saddle;
+};
+
+// The bistable triple, or empty when this Omega does not have exactly two stable period-1 orbits
+// and a saddle between them.
+inline std::optional<Attractors> bistable_attractors(const Duffing& m, const ShootingOptions& opt = {}) {
+  std::vector<PeriodicOrbit> stable, saddles;
+  for (const PeriodicOrbit& o : find_period_one_orbits(m, opt))
+    (o.stability == Stability::stable ? stable : saddles).push_back(o);
+  if (stable.size() != 2 || saddles.empty()) return std::nullopt;
+  Attractors a{stable[1], stable[0], saddles.front()};
+  // The saddle between them: the one whose amplitude lies between the two attractors'.
+  for (const PeriodicOrbit& s : saddles)
+    if (s.amplitude > a.low.amplitude && s.amplitude < a.high.amplitude) a.saddle = s;
+  return a;
+}
+
+}  // namespace escapade

@@ -1,0 +1,83 @@
+#pragma once
+// Periodic orbits by shooting: Newton on G(y0) = P(y0) - y0 = 0 with G' = M - I, M the monodromy
+// matrix; then the Floquet multipliers (eigenvalues of M) classify the orbit.
+#include "escapade/orbit/period_map.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <complex>
+#include <optional>
+
+namespace escapade {
+
+enum class Stability { stable, saddle, unstable };
+
+inline const char* to_string(Stability s) {
+  switch (s) {
+    case Stability::stable: return "stable";
+    case Stability::saddle: return "saddle";
+    default: return "unstable";
+  }
+}
+
+struct PeriodicOrbit {
+  State y0;                               // phase-0 section point
+  Matrix2 monodromy;
+  Eigen::Vector2cd multipliers;           // Floquet multipliers, largest modulus first
+  Stability stability = Stability::stable;
+  double amplitude = 0.0;                 // first-harmonic amplitude of x
+  double max_abs_x = 0.0;
+  int newton_iterations = 0;
+  double residual = 0.0;                  // |P(y0) - y0|
+};
+
+struct ShootingOptions {
+  int steps_per_period = 2048;
+  int max_iterations = 40;
+  double tolerance = 1e-12;  // on |P(y0) - y0|
+};
+
+inline Stability classify(const Eigen::Vector2cd& mu) {
+  const double a = std::abs(mu[0]), b = std::abs(mu[1]);
+  if (a < 1.0 && b < 1.0) return Stability::stable;
+  if ((a < 1.0) != (b < 1.0)) return Stability::saddle;
+  return Stability::unstable;
+}
+
+template <class Model>
+PeriodicOrbit describe_orbit(const Model& model, const State& y0, const ShootingOptions& opt = {}) {
+  const FlowResult f = flow_with_variations(model, y0, 0.0, 1, opt.steps_per_period);
+  PeriodicOrbit orbit;
+  orbit.y0 = y0;
+  orbit.monodromy = f.phi;
+  Eigen::Vector2cd mu = Eigen::EigenSolver<Matrix2>(f.phi, false).eigenvalues();
+  if (std::abs(mu[1]) > std::abs(mu[0])) std::swap(mu[0], mu[1]);
+  orbit.multipliers = mu;
+  orbit.stability = classify(mu);
+  orbit.amplitude = std::abs(f.first_harmonic);
+  orbit.max_abs_x = f.max_abs_x;
+  orbit.residual = (f.y - y0).norm();
+  return orbit;
+}
+
+// Newton from a guess; empty when it does not converge (the guess was outside the orbit's reach).
+template <class Model>
+std::optional<PeriodicOrbit> shoot(const Model& model, State y, const ShootingOptions& opt = {}) {
+  for (int it = 1; it <= opt.max_iterations; ++it) {
+    const FlowResult f = flow_with_variations(model, y, 0.0, 1, opt.steps_per_period);
+    const State g = f.y - y;
+    if (!g.allFinite()) return std::nullopt;
+    const State dy = (f.phi - Matrix2::Identity()).fullPivLu().solve(-g);
+    // Damped step: the period map of a softening oscillator is steep far from an orbit.
+    const double scale = std::min(1.0, 0.5 / std::max(dy.norm(), 1e-300));
+    y += scale * dy;
+    if (g.norm() < opt.tolerance && scale == 1.0) {
+      PeriodicOrbit orbit = describe_orbit(model, y, opt);
+      orbit.newton_iterations = it;
+      return orbit;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace escapade

@@ -1,0 +1,16 @@
+"""escapade: noise-induced transitions in periodically forced nonlinear oscillators.
+
+The compiled library lives in the private module ``escapade._core``; this package re-exports it.
+"""
+from ._core import (  # noqa: F401
+    Duffing,
+    __version__,
+    attractors,
+    normals,
+    periodic_orbits,
+    replay_trial,
+    run_ensemble,
+    shoot,
+)
+
+OUTCOMES = ("escaped", "censored", "diverged")

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs what escapade needs on a Debian machine, then the Python environment in .venv.
+# Safe to run twice: each step checks first and does nothing when its work is already done.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+debian_packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev libsundials-dev libnlopt-cxx-dev librandom123-dev
+  catch2 libcli11-dev nlohmann-json3-dev pybind11-dev
+  python3-dev python3-venv
+)
+missing=()
+for p in "${debian_packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing Debian packages: ${missing[*]}" >&2
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+python_packages=(numpy scipy pytest)
+if [ ! -x .venv/bin/python ]; then
+  echo "setup: creating the virtual environment .venv" >&2
+  python3 -m venv .venv
+fi
+if ! .venv/bin/python -c "import numpy, scipy, pytest" 2>/dev/null; then
+  echo "setup: installing Python packages: ${python_packages[*]}" >&2
+  .venv/bin/python -m pip install -q --upgrade pip
+  .venv/bin/python -m pip install -q "${python_packages[@]}"
+fi

@@ -1,0 +1,87 @@
+#include "escapade/io/records.hpp"
+
+#include "escapade/version.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace escapade {
+
+namespace {
+// JSON has no inf or NaN: an unbounded or undefined number is null.
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json state(const State& y) { return {y[0], y[1]}; }
+}  // namespace
+
+nlohmann::json to_json(const Duffing& m) {
+  return {{"eta", m.eta}, {"alpha", m.alpha}, {"beta", m.beta}, {"F", m.F}, {"Omega", m.Omega}, {"period", m.period()}};
+}
+
+nlohmann::json to_json(const PeriodicOrbit& o) {
+  nlohmann::json mu = nlohmann::json::array();
+  for (int i = 0; i < 2; ++i) mu.push_back({o.multipliers[i].real(), o.multipliers[i].imag()});
+  return {{"section_point", state(o.y0)},
+          {"stability", to_string(o.stability)},
+          {"floquet_multipliers", mu},
+          {"first_harmonic_amplitude", o.amplitude},
+          {"max_abs_x", o.max_abs_x},
+          {"residual", o.residual}};
+}
+
+nlohmann::json to_json(const EscapeProblem& p) {
+  return {{"start", to_string(p.start)},
+          {"attractors", {{"high", to_json(p.attractors.high)}, {"low", to_json(p.attractors.low)}, {"saddle", to_json(p.attractors.saddle)}}},
+          {"escape_criterion",
+           {{"rule", "first phase-0 section point inside the destination's capture ball"},
+            {"destination", to_string(p.start == StartAttractor::high ? StartAttractor::low : StartAttractor::high)},
+            {"capture_center", state(p.detector.destination.center)},
+            {"capture_radius", p.detector.destination.radius},
+            {"capture_check", {{"safe", p.capture_check.safe}, {"samples", p.capture_check.samples},
+                               {"periods", p.capture_check.periods}, {"worst_distance", number(p.capture_check.worst_distance)}}},
+            {"divergence_bound", p.detector.divergence_bound}}}};
+}
+
+nlohmann::json to_json(const QuantileEstimate& q) {
+  return {{"probability", q.probability}, {"reached", q.reached}, {"value", number(q.value)},
+          {"lower", number(q.lower)}, {"upper", number(q.upper)}};
+}
+
+nlohmann::json to_json(const RateEstimate& r) {
+  return {{"rate_per_period", number(r.rate)}, {"lower", number(r.lower)}, {"upper", number(r.upper)},
+          {"confidence", r.confidence}, {"tail_start", r.tail_start}, {"events", r.events}, {"exposure", r.exposure}};
+}
+
+nlohmann::json to_json(const EscapeStatistics& s) {
+  return {{"trials", s.trials}, {"escaped", s.escaped}, {"censored", s.censored}, {"diverged", s.diverged},
+          {"median_escape_period", to_json(s.median)}, {"lower_quartile", to_json(s.lower_quartile)},
+          {"upper_quartile", to_json(s.upper_quartile)}, {"escape_rate", to_json(s.rate)}};
+}
+
+nlohmann::json run_settings(const EscapeProblem& p, const EnsembleSettings& s, const StepGrid& grid) {
+  return {{"version", version},
+          {"model", to_json(p.model)},
+          {"sigma", s.sigma},
+          {"scheme", EulerMaruyama<Duffing>::name},
+          {"dt_requested", s.dt},
+          {"dt_eff", grid.dt},
+          {"steps_per_period", grid.steps_per_period},
+          {"periods", s.periods},
+          {"trials", s.trials},
+          {"first_trial", s.first_trial},
+          {"seed", s.seed},
+          {"rng", "philox4x32-10, key (trial, seed lo), counter (step/4, seed hi, stream 0), box-muller"},
+          {"start", to_string(p.start)}};
+}
+
+void write_trials_csv(std::ostream& out, const std::vector<TrialResult>& trials, const nlohmann::json& settings) {
+  out << "# escape_mc trials; settings: " << settings.dump() << "\n";
+  out << "# periods: escape period (escaped), divergence period (diverged) or horizon (censored); x,v: section point then\n";
+  out << "trial,outcome,periods,x,v\n";
+  out << std::setprecision(17);
+  for (const TrialResult& t : trials)
+    out << t.trial << ',' << to_string(t.outcome) << ',' << t.periods << ',' << t.x << ',' << t.v << '\n';
+}
+
+}  // namespace escapade

@@ -1,0 +1,16 @@
+# Installs the built project into a scratch prefix, then configures, builds and runs the consumer.
+set(prefix "${BINARY_DIR}/consumer-install")
+set(build "${BINARY_DIR}/consumer-build")
+file(REMOVE_RECURSE "${prefix}" "${build}")
+function(step)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}")
+  endif()
+endfunction()
+step(${CMAKE_COMMAND} --install "${BINARY_DIR}" --prefix "${prefix}")
+step(${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/consumer" -B "${build}" -G "${GENERATOR}"
+     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+step(${CMAKE_COMMAND} --build "${build}")
+step("${build}/consumer_core")
+step("${build}/consumer_library")

@@ -1,0 +1,77 @@
+// The normal draws: moments and a Kolmogorov-Smirnov test, with tolerances from the sampling
+// distribution at a fixed seed; and replay of one trial's draws bit for bit.
+#include "escapade/rng/normal_stream.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace {
+constexpr int lanes = escapade::noise_lanes;
+
+std::vector<double> draws(std::uint64_t seed, int blocks, int groups) {
+  std::vector<double> all;
+  std::vector<double> buffer(std::size_t(groups) * 4 * lanes);
+  for (int b = 0; b < blocks; ++b) {
+    std::uint32_t trial[lanes];
+    for (int l = 0; l < lanes; ++l) trial[l] = std::uint32_t(b * lanes + l);
+    escapade::fill_normals<lanes>(seed, trial, escapade::Stream::sde, 12345, groups, buffer.data());
+    all.insert(all.end(), buffer.begin(), buffer.end());
+  }
+  return all;
+}
+}  // namespace
+
+TEST_CASE("Normal draws have the moments of N(0, 1)", "[rng]") {
+  const auto z = draws(2024, 64, 1024);  // 2^22 draws
+  const double n = double(z.size());
+  double m1 = 0, m2 = 0, m3 = 0, m4 = 0, largest = 0;
+  for (double v : z) {
+    m1 += v;
+    m2 += v * v;
+    m3 += v * v * v;
+    m4 += v * v * v * v;
+    largest = std::max(largest, std::fabs(v));
+  }
+  m1 /= n, m2 /= n, m3 /= n, m4 /= n;
+  // Standard errors of the sample moments of N(0, 1): 1, sqrt(2), sqrt(15), sqrt(96) over sqrt(n).
+  CHECK(std::fabs(m1) < 4 * 1 / std::sqrt(n));
+  CHECK(std::fabs(m2 - 1) < 4 * std::sqrt(2 / n));
+  CHECK(std::fabs(m3) < 4 * std::sqrt(15 / n));
+  CHECK(std::fabs(m4 - 3) < 4 * std::sqrt(96 / n));
+  // The radius of Box-Muller from a 32-bit word: |z| <= sqrt(-2 ln 2^-33) = 6.66.
+  CHECK(largest <= std::sqrt(2 * 33 * std::log(2.0)) + 1e-6);
+  CHECK(largest > 4.5);  // 2^22 normal draws reach past 4.5 sigma with probability 1 - 1e-6
+}
+
+TEST_CASE("Normal draws pass a Kolmogorov-Smirnov test", "[rng]") {
+  auto z = draws(7, 16, 1024);  // 2^18 draws
+  std::sort(z.begin(), z.end());
+  const double n = double(z.size());
+  double d = 0;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    const double cdf = 0.5 * std::erfc(-z[i] / std::sqrt(2.0));
+    d = std::max({d, std::fabs(cdf - double(i) / n), std::fabs(double(i + 1) / n - cdf)});
+  }
+  // Kolmogorov's limit distribution: P(sqrt(n) D > 1.949) = 0.001.
+  CHECK(std::sqrt(n) * d < 1.949);
+}
+
+TEST_CASE("One trial's normals, replayed alone, equal its lane in a block", "[rng]") {
+  std::uint32_t trial[lanes];
+  for (int l = 0; l < lanes; ++l) trial[l] = std::uint32_t(100 + 3 * l);
+  constexpr int groups = 8;
+  std::vector<double> block(groups * 4 * lanes);
+  escapade::fill_normals<lanes>(99, trial, escapade::Stream::sde, 50, groups, block.data());
+  for (int l : {0, 5, lanes - 1}) {
+    std::vector<double> alone(groups * 4 - 3);
+    escapade::normals_for_trial(99, trial[l], escapade::Stream::sde, 50 * 4 + 3, alone.size(), alone.data());
+    for (std::size_t s = 0; s < alone.size(); ++s) REQUIRE(alone[s] == block[(s + 3) * lanes + l]);
+  }
+  // Another stream or seed gives other draws.
+  std::vector<double> other(groups * 4 * lanes);
+  escapade::fill_normals<lanes>(99, trial, escapade::Stream::resampling, 50, groups, other.data());
+  CHECK(other != block);
+}
