@@ -257,7 +257,7 @@ def main(argv=None):
     p.add_argument("--numpy-steps", type=int, default=None,
                    help="steps per trajectory for the numpy row only (default: --steps)")
     p.add_argument("--threads", type=int, nargs="+", default=[1, 2], help="thread counts (default 1 2)")
-    p.add_argument("--repeats", type=int, default=5, help="timed repeats per figure; median reported (default 5)")
+    p.add_argument("--repeats", type=int, default=7, help="timed repeats per figure; median reported (default 7)")
     p.add_argument("--chunk", type=int, default=256, help="numpy: steps of normals drawn per block (default 256)")
     p.add_argument("--normals", type=int, default=None,
                    help="normals drawn for the generation-only timings (default: trajectories x steps)")

@@ -18,19 +18,15 @@ using namespace escapade;
 namespace {
 
 py::array_t<double> state_array(const State& y) {
-  py::array_t<double> a(2);
-  a.mutable_at(0) = y[0];
-  a.mutable_at(1) = y[1];
-  return a;
+  return py::array_t<double>(2, y.data());
 }
 
 py::dict orbit_dict(const PeriodicOrbit& o) {
-  py::array_t<std::complex<double>> mu(2);
-  mu.mutable_at(0) = o.multipliers[0];
-  mu.mutable_at(1) = o.multipliers[1];
+  const py::array_t<std::complex<double>> mu(2, o.multipliers.data());
   py::array_t<double> m({2, 2});
+  auto mm = m.mutable_unchecked<2>();
   for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) m.mutable_at(i, j) = o.monodromy(i, j);
+    for (int j = 0; j < 2; ++j) mm(i, j) = o.monodromy(i, j);
   py::dict d;
   d["section_point"] = state_array(o.y0);
   d["monodromy"] = m;
@@ -91,13 +87,18 @@ py::dict ensemble(const Duffing& model, double sigma, std::uint32_t trials, std:
   py::array_t<std::uint8_t> outcome(n);
   py::array_t<std::int64_t> when(n);
   py::array_t<double> x(n), v(n);
+  auto tr = trial.mutable_unchecked<1>();
+  auto oc = outcome.mutable_unchecked<1>();
+  auto pe = when.mutable_unchecked<1>();
+  auto xs = x.mutable_unchecked<1>();
+  auto vs = v.mutable_unchecked<1>();
   for (std::size_t i = 0; i < n; ++i) {
     const TrialResult& t = run.trials[i];
-    trial.mutable_at(i) = t.trial;
-    outcome.mutable_at(i) = std::uint8_t(t.outcome);
-    when.mutable_at(i) = t.periods;
-    x.mutable_at(i) = t.x;
-    v.mutable_at(i) = t.v;
+    tr(i) = t.trial;
+    oc(i) = std::uint8_t(t.outcome);
+    pe(i) = t.periods;
+    xs(i) = t.x;
+    vs(i) = t.v;
   }
   py::dict d;
   d["trial"] = trial;
@@ -122,9 +123,10 @@ py::dict replay(const Duffing& model, double sigma, std::uint32_t trial, std::in
     r = replay_trial(problem, s, trial);
   }
   py::array_t<double> points({py::ssize_t(r.section_points.size()), py::ssize_t(2)});
+  auto pts = points.mutable_unchecked<2>();
   for (std::size_t i = 0; i < r.section_points.size(); ++i) {
-    points.mutable_at(i, 0) = r.section_points[i][0];
-    points.mutable_at(i, 1) = r.section_points[i][1];
+    pts(i, 0) = r.section_points[i][0];
+    pts(i, 1) = r.section_points[i][1];
   }
   py::dict d;
   d["outcome"] = to_string(r.result.outcome);
@@ -177,7 +179,8 @@ PYBIND11_MODULE(_core, m) {
         if (guess.size() != 2) throw std::invalid_argument("guess must hold (x, v)");
         ShootingOptions opt;
         opt.steps_per_period = steps_per_period;
-        const auto o = shoot(model, State(guess.at(0), guess.at(1)), opt);
+        const auto g = guess.unchecked<1>();
+        const auto o = shoot(model, State(g(0), g(1)), opt);
         if (!o) return py::none();
         return orbit_dict(*o);
       },

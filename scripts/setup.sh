@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 debian_packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsundials-dev libnlopt-cxx-dev librandom123-dev
-  catch2 libcli11-dev nlohmann-json3-dev pybind11-dev
+  catch2 libcli11-dev nlohmann-json3-dev
   python3-dev python3-venv
 )
 missing=()
@@ -22,12 +22,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-python_packages=(numpy scipy pytest)
+python_packages=(numpy scipy pytest pybind11)
 if [ ! -x .venv/bin/python ]; then
   echo "setup: creating the virtual environment .venv" >&2
   python3 -m venv .venv
 fi
-if ! .venv/bin/python -c "import numpy, scipy, pytest" 2>/dev/null; then
+if ! .venv/bin/python -c "import numpy, scipy, pytest, pybind11" 2>/dev/null; then
   echo "setup: installing Python packages: ${python_packages[*]}" >&2
   .venv/bin/python -m pip install -q --upgrade pip
   .venv/bin/python -m pip install -q "${python_packages[@]}"

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Every test: set up, build, then the C++ tests through CTest and the Python tests through pytest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/build.sh
+ctest --preset default -j "$(nproc)"
+PYTHONPATH="$PWD/python" .venv/bin/python -m pytest tests/python -q

@@ -1,0 +1,21 @@
+import os
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="session")
+def escape_mc():
+    path = ROOT / "build" / "escape_mc"
+    if not path.exists():
+        pytest.fail(f"{path} is not built: run scripts/build.sh first")
+    return str(path)
+
+
+@pytest.fixture(scope="session")
+def paper_model():
+    import escapade
+
+    return escapade.Duffing()
