@@ -77,7 +77,7 @@ nlohmann::json run_settings(const EscapeProblem& p, const EnsembleSettings& s, c
 
 void write_trials_csv(std::ostream& out, const std::vector<TrialResult>& trials, const nlohmann::json& settings) {
   out << "# escape_mc trials; settings: " << settings.dump() << "\n";
-  out << "# periods: escape period (escaped), divergence period (diverged) or horizon (censored); x,v: section point then\n";
+  out << "# periods: escape period (escaped), divergence period (diverged) or horizon (censored); x,v: section point then (diverged: the last one inside the bound)\n";
   out << "trial,outcome,periods,x,v\n";
   out << std::setprecision(17);
   for (const TrialResult& t : trials)

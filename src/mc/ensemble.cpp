@@ -86,7 +86,8 @@ TrialReplay replay_trial(const EscapeProblem& problem, const EnsembleSettings& s
   run_trial_block<Duffing, lanes>(em, problem.detector, problem.start_orbit().y0, s.seed, trials, s.periods, out,
                                   record);
   replay.result = out[0];
-  if (replay.result.outcome != Outcome::censored) replay.section_points.emplace_back(out[0].x, out[0].v);
+  // The escape point ends the record; a diverged trial's ends at its last point inside the bound.
+  if (replay.result.outcome == Outcome::escaped) replay.section_points.emplace_back(out[0].x, out[0].v);
   return replay;
 }
 

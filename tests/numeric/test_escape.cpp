@@ -77,6 +77,24 @@ TEST_CASE("Every state declared escaped goes on to the destination under the noi
   }
 }
 
+TEST_CASE("Strong noise makes trials run away: diverged, with a finite last point", "[mc]") {
+  const EscapeProblem p = make_escape_problem(Duffing{}, StartAttractor::high);
+  const EnsembleRun run = run_ensemble(p, quick(0.15, 32, 200));
+  int diverged = 0;
+  for (const TrialResult& t : run.trials) {
+    CHECK(std::isfinite(t.x));
+    CHECK(std::isfinite(t.v));
+    if (t.outcome != Outcome::diverged) continue;
+    ++diverged;
+    CHECK(std::fabs(t.x) <= p.detector.divergence_bound);
+    // Its replay ends at that point, one period before the run-away was seen.
+    const TrialReplay r = replay_trial(p, quick(0.15, 1, 200), t.trial);
+    CHECK(r.result.outcome == Outcome::diverged);
+    CHECK(r.section_points.size() == std::size_t(t.periods - 1));
+  }
+  CHECK(diverged > 0);
+}
+
 TEST_CASE("A capture ball reaching past the basin boundary is reported unsafe", "[mc]") {
   const Duffing m;
   const auto a = bistable_attractors(m);

@@ -45,7 +45,9 @@ EnsembleRun run_ensemble(const EscapeProblem& problem, const EnsembleSettings& s
 // One trial alone, with its section point after every period (the paper's single-trial figure).
 struct TrialReplay {
   TrialResult result;
-  std::vector<State> section_points;  // section_points[p-1] is the point after p periods
+  // section_points[p-1] is the point after p periods, up to the escape or the horizon (a diverged
+  // trial's record stops at its last point inside the divergence bound).
+  std::vector<State> section_points;
 };
 TrialReplay replay_trial(const EscapeProblem& problem, const EnsembleSettings& settings, std::uint32_t trial);
 

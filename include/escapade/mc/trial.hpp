@@ -17,7 +17,9 @@ struct TrialResult {
   Outcome outcome = Outcome::censored;
   // The escape period (escaped), the period the run-away was seen (diverged) or the horizon.
   std::int64_t periods = 0;
-  double x = 0.0, v = 0.0;  // the section point at that period
+  // The section point at that period; for a diverged trial the last one inside the bound (the
+  // run-away itself may have overflowed), so a result is never NaN.
+  double x = 0.0, v = 0.0;
 };
 
 // Called at every section crossing with the period count and the block's states; returning false
@@ -36,11 +38,11 @@ void run_trial_block(const EulerMaruyama<Model>& em, const EscapeDetector& detec
   constexpr int chunk_groups = 64;  // normals buffered 256 steps at a time (32 KiB for 16 lanes)
   constexpr int chunk_steps = 4 * chunk_groups;
   alignas(64) double z[chunk_steps * Lanes];
-  double x[Lanes], v[Lanes];
+  double x[Lanes], v[Lanes], last_x[Lanes], last_v[Lanes];
   bool active[Lanes];
   for (int l = 0; l < Lanes; ++l) {
-    x[l] = start[0];
-    v[l] = start[1];
+    x[l] = last_x[l] = start[0];
+    v[l] = last_v[l] = start[1];
     active[l] = true;
     out[l] = TrialResult{trial[l], Outcome::censored, horizon, 0.0, 0.0};
   }
@@ -62,10 +64,13 @@ void run_trial_block(const EulerMaruyama<Model>& em, const EscapeDetector& detec
       if (!active[l]) continue;
       const bool escaped = detector.destination.contains(x[l], v[l]);
       const bool diverged = !escaped && detector.diverged(x[l]);
-      if (escaped || diverged || period == horizon) {
-        out[l] = TrialResult{trial[l], escaped ? Outcome::escaped : diverged ? Outcome::diverged : Outcome::censored,
-                             period, x[l], v[l]};
+      if (diverged) {
+        out[l] = TrialResult{trial[l], Outcome::diverged, period, last_x[l], last_v[l]};
+      } else if (escaped || period == horizon) {
+        out[l] = TrialResult{trial[l], escaped ? Outcome::escaped : Outcome::censored, period, x[l], v[l]};
       }
+      last_x[l] = x[l];
+      last_v[l] = v[l];
       if (escaped || diverged) {
         active[l] = false;
         x[l] = v[l] = 0.0;  // a finished lane keeps stepping in lockstep: keep it finite
