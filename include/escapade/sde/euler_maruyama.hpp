@@ -9,6 +9,7 @@
 // tabulated once per step of the period and shared by the block.
 #include "escapade/rng/normal_stream.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
