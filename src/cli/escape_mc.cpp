@@ -14,9 +14,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <iostream>
 #include <map>
-#include <memory>
 #include <thread>
 
 using namespace escapade;
