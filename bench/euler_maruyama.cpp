@@ -3,8 +3,6 @@
 // and 2 threads, and the normal generation alone. Prints JSON lines for bench/compare.py.
 #include "escapade/mc/ensemble.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

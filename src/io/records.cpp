@@ -4,8 +4,6 @@
 
 #include <cmath>
 #include <iomanip>
-#include <limits>
-#include <sstream>
 
 namespace escapade {
 

@@ -2,6 +2,7 @@
 // alpha = beta = F = 0 makes v an OU process) and the linear damped oscillator with velocity noise.
 #include "escapade/model/duffing.hpp"
 #include "escapade/sde/euler_maruyama.hpp"
+#include "escapade/sde/lane_block.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -24,29 +25,18 @@ struct Moment {
 };
 Moment mean_v2(const EulerMaruyama<Duffing>& em, int blocks, std::int64_t burn_in, std::int64_t every, int samples,
                std::uint64_t seed) {
-  std::vector<double> z(4 * 64 * lanes);
   double sum = 0, sum2 = 0;
   long count = 0;
   for (int b = 0; b < blocks; ++b) {
     std::uint32_t trial[lanes];
     for (int l = 0; l < lanes; ++l) trial[l] = std::uint32_t(b * lanes + l);
-    double x[lanes] = {}, v[lanes] = {};
-    std::int64_t step = 0;
-    auto run_to = [&](std::int64_t end) {
-      while (step < end) {
-        const std::int64_t chunk_start = step - step % 256;
-        escapade::fill_normals<lanes>(seed, trial, escapade::Stream::sde, std::uint64_t(chunk_start / 4), 64, z.data());
-        const int count_steps = int(std::min(end, chunk_start + 256) - step);
-        em.advance<lanes>(x, v, step, count_steps, z.data() + (step - chunk_start) * lanes);
-        step += count_steps;
-      }
-    };
-    run_to(burn_in);
+    escapade::LaneBlock<EulerMaruyama<Duffing>, lanes> block(em, seed, trial, escapade::State(0.0, 0.0));
+    block.advance_to(burn_in);
     for (int k = 0; k < samples; ++k) {
-      run_to(burn_in + (k + 1) * every);
-      for (int l = 0; l < lanes; ++l) {
-        sum += v[l] * v[l];
-        sum2 += v[l] * v[l] * v[l] * v[l];
+      block.advance_to(burn_in + (k + 1) * every);
+      for (double v : block.v) {
+        sum += v * v;
+        sum2 += v * v * v * v;
         ++count;
       }
     }

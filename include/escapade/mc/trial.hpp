@@ -4,8 +4,8 @@
 // the horizon. A trial's noise depends only on (seed, trial, step), so its result does not depend
 // on the block, the thread or the order it runs in.
 #include "escapade/poincare/escape_detector.hpp"
-#include "escapade/rng/normal_stream.hpp"
 #include "escapade/sde/euler_maruyama.hpp"
+#include "escapade/sde/lane_block.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -35,31 +35,20 @@ template <class Model, int Lanes, class Observer = NoObserver>
 void run_trial_block(const EulerMaruyama<Model>& em, const EscapeDetector& detector, const State& start,
                      std::uint64_t seed, const std::uint32_t (&trial)[Lanes], std::int64_t horizon,
                      TrialResult (&out)[Lanes], Observer&& observe = {}) {
-  constexpr int chunk_groups = 64;  // normals buffered 256 steps at a time (32 KiB for 16 lanes)
-  constexpr int chunk_steps = 4 * chunk_groups;
-  alignas(64) double z[chunk_steps * Lanes];
-  double x[Lanes], v[Lanes], last_x[Lanes], last_v[Lanes];
+  LaneBlock<EulerMaruyama<Model>, Lanes> block(em, seed, trial, start);
+  double (&x)[Lanes] = block.x;
+  double (&v)[Lanes] = block.v;
+  double last_x[Lanes], last_v[Lanes];
   bool active[Lanes];
   for (int l = 0; l < Lanes; ++l) {
-    x[l] = last_x[l] = start[0];
-    v[l] = last_v[l] = start[1];
+    last_x[l] = start[0];
+    last_v[l] = start[1];
     active[l] = true;
     out[l] = TrialResult{trial[l], Outcome::censored, horizon, 0.0, 0.0};
   }
-  const std::int64_t n = em.grid.steps_per_period;
-  std::int64_t step = 0, buffered_until = 0;
   int remaining = Lanes;
   for (std::int64_t period = 1; period <= horizon && remaining > 0; ++period) {
-    const std::int64_t section = period * n;
-    while (step < section) {
-      if (step == buffered_until) {
-        fill_normals<Lanes>(seed, trial, Stream::sde, std::uint64_t(step / 4), chunk_groups, z);
-        buffered_until = step + chunk_steps;
-      }
-      const int count = int(std::min(section, buffered_until) - step);
-      em.template advance<Lanes>(x, v, step, count, z + (chunk_steps - (buffered_until - step)) * Lanes);
-      step += count;
-    }
+    block.advance_to(period * em.grid.steps_per_period);
     for (int l = 0; l < Lanes; ++l) {
       if (!active[l]) continue;
       const bool escaped = detector.destination.contains(x[l], v[l]);
