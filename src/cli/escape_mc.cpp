@@ -52,25 +52,24 @@ std::string format_quantile(const QuantileEstimate& q) {
   return b;
 }
 
-// Progress on stderr, refreshed twice a second, while the ensemble runs.
-class ProgressLine {
+// Watches a running ensemble from its own thread: passes an interrupt on to the run (a signal
+// handler may only set a flag) and, on a terminal, redraws a progress line twice a second.
+class Watcher {
  public:
-  ProgressLine(const EnsembleProgress& p, bool show) : p_(p) {
-    if (show) thread_ = std::thread([this] { loop(); });
-  }
-  ~ProgressLine() {
+  Watcher(EnsembleProgress& p, bool show) : p_(p), show_(show), thread_([this] { loop(); }) {}
+  ~Watcher() {
     stop_ = true;
-    if (thread_.joinable()) {
-      thread_.join();
-      std::fprintf(stderr, "\r%80s\r", "");
-    }
+    thread_.join();
+    if (show_) std::fprintf(stderr, "\r%80s\r", "");
   }
 
  private:
   void loop() {
     const auto t0 = std::chrono::steady_clock::now();
-    while (!stop_) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    for (int tick = 1; !stop_; ++tick) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (interrupted) p_.cancel = true;
+      if (!show_ || tick % 5 != 0) continue;
       const double f = p_.total > 0 ? double(p_.done.load()) / double(p_.total) : 0.0;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const int bar = int(30 * f);
@@ -79,9 +78,10 @@ class ProgressLine {
       std::fflush(stderr);
     }
   }
-  const EnsembleProgress& p_;
+  EnsembleProgress& p_;
+  const bool show_;
   std::atomic<bool> stop_{false};
-  std::thread thread_;
+  std::thread thread_;  // last: it starts once the members it reads exist
 };
 
 int run(const Options& o) {
@@ -99,17 +99,8 @@ int run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   EnsembleRun result;
   {
-    ProgressLine line(progress, o.progress && ::isatty(STDERR_FILENO));
-    std::atomic<bool> finished{false};
-    std::thread watcher([&] {  // a signal handler may only set a flag: pass it on to the run
-      while (!finished) {
-        if (interrupted) progress.cancel = true;
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      }
-    });
+    const Watcher watcher(progress, o.progress && ::isatty(STDERR_FILENO));
     result = run_ensemble(problem, o.run, &progress);
-    finished = true;
-    watcher.join();
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
