@@ -55,12 +55,12 @@ int main(int argc, char** argv) {
     const double seconds = median_seconds(repeats, [&] {
 #pragma omp parallel for num_threads(threads) schedule(static)
       for (int b = 0; b < blocks; ++b) {
-        std::uint32_t trial[lanes];
+        std::uint32_t trial[lanes], period[lanes] = {};
         for (int l = 0; l < lanes; ++l) trial[l] = std::uint32_t(b * lanes + l);
         alignas(64) static thread_local double z[256 * lanes];
         double sink = 0;
         for (int c = 0; c < chunks; ++c) {
-          fill_normals<lanes>(1, trial, Stream::sde, std::uint64_t(c) * 64, 64, z);
+          fill_normals<lanes>(1, trial, period, Stream::sde, std::uint32_t(c) * 64, 64, z);
           sink += z[c % (256 * lanes)];
         }
         if (sink == 12345.678) std::printf("%g", sink);  // keeps the work observable

@@ -206,11 +206,14 @@ PYBIND11_MODULE(_core, m) {
 
   m.def(
       "normals",
-      [](std::uint64_t seed, std::uint32_t trial, std::uint64_t first_step, std::size_t count) {
+      [](std::uint64_t seed, std::uint32_t trial, std::uint64_t steps_per_period, std::uint64_t first_step,
+         std::size_t count) {
+        if (steps_per_period == 0) throw std::invalid_argument("steps_per_period must be positive");
         py::array_t<double> out(count);
-        normals_for_trial(seed, trial, Stream::sde, first_step, count, out.mutable_data());
+        normals_for_trial(seed, trial, Stream::sde, steps_per_period, first_step, count, out.mutable_data());
         return out;
       },
-      py::arg("seed"), py::arg("trial"), py::arg("first_step"), py::arg("count"),
-      "The standard normals that trial `trial` uses at steps first_step .. first_step+count-1.");
+      py::arg("seed"), py::arg("trial"), py::arg("steps_per_period"), py::arg("first_step"), py::arg("count"),
+      "The standard normals that trial `trial` uses at its steps first_step .. first_step+count-1, on a grid\n"
+      "of steps_per_period steps per forcing period (the noise is counted by period and step within it).");
 }

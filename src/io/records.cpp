@@ -69,7 +69,7 @@ nlohmann::json run_settings(const EscapeProblem& p, const EnsembleSettings& s, c
           {"trials", s.trials},
           {"first_trial", s.first_trial},
           {"seed", s.seed},
-          {"rng", "philox4x32-10, key (trial, seed lo), counter (step/4, seed hi, stream 0), box-muller"},
+          {"rng", "philox4x32-10, key (trial, seed lo), counter (step in period / 4, period, seed hi, stream 0), box-muller"},
           {"start", to_string(p.start)}};
 }
 

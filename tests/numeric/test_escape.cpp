@@ -64,7 +64,7 @@ TEST_CASE("Every state declared escaped goes on to the destination under the noi
     const EscapeProblem p = make_escape_problem(Duffing{}, start);
     REQUIRE(p.capture_check.safe);
     // Low -> high needs much more noise (its barrier is about 67 times higher).
-    EnsembleSettings s = quick(start == StartAttractor::high ? 0.012 : 0.06, 64, 300);
+    EnsembleSettings s = quick(start == StartAttractor::high ? 0.012 : 0.06, 128, 300);
     const EnsembleRun run = run_ensemble(p, s);
     int escaped = 0;
     for (const TrialResult& t : run.trials) {

@@ -30,10 +30,11 @@ Moment mean_v2(const EulerMaruyama<Duffing>& em, int blocks, std::int64_t burn_i
   for (int b = 0; b < blocks; ++b) {
     std::uint32_t trial[lanes];
     for (int l = 0; l < lanes; ++l) trial[l] = std::uint32_t(b * lanes + l);
-    escapade::LaneBlock<EulerMaruyama<Duffing>, lanes> block(em, seed, trial, escapade::State(0.0, 0.0));
-    block.advance_to(burn_in);
+    escapade::LaneBlock<EulerMaruyama<Duffing>, lanes> block(em, seed);
+    for (int l = 0; l < lanes; ++l) block.start(l, trial[l], escapade::State(0.0, 0.0));
+    block.advance(burn_in);
     for (int k = 0; k < samples; ++k) {
-      block.advance_to(burn_in + (k + 1) * every);
+      block.advance(every);
       for (double v : block.v) {
         sum += v * v;
         sum2 += v * v * v * v;

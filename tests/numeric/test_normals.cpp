@@ -15,9 +15,12 @@ std::vector<double> draws(std::uint64_t seed, int blocks, int groups) {
   std::vector<double> all;
   std::vector<double> buffer(std::size_t(groups) * 4 * lanes);
   for (int b = 0; b < blocks; ++b) {
-    std::uint32_t trial[lanes];
-    for (int l = 0; l < lanes; ++l) trial[l] = std::uint32_t(b * lanes + l);
-    escapade::fill_normals<lanes>(seed, trial, escapade::Stream::sde, 12345, groups, buffer.data());
+    std::uint32_t trial[lanes], period[lanes];
+    for (int l = 0; l < lanes; ++l) {
+      trial[l] = std::uint32_t(b * lanes + l);
+      period[l] = std::uint32_t(l);
+    }
+    escapade::fill_normals<lanes>(seed, trial, period, escapade::Stream::sde, 12345, groups, buffer.data());
     all.insert(all.end(), buffer.begin(), buffer.end());
   }
   return all;
@@ -60,18 +63,33 @@ TEST_CASE("Normal draws pass a Kolmogorov-Smirnov test", "[rng]") {
 }
 
 TEST_CASE("One trial's normals, replayed alone, equal its lane in a block", "[rng]") {
-  std::uint32_t trial[lanes];
-  for (int l = 0; l < lanes; ++l) trial[l] = std::uint32_t(100 + 3 * l);
-  constexpr int groups = 8;
-  std::vector<double> block(groups * 4 * lanes);
-  escapade::fill_normals<lanes>(99, trial, escapade::Stream::sde, 50, groups, block.data());
-  for (int l : {0, 5, lanes - 1}) {
-    std::vector<double> alone(groups * 4 - 3);
-    escapade::normals_for_trial(99, trial[l], escapade::Stream::sde, 50 * 4 + 3, alone.size(), alone.data());
-    for (std::size_t s = 0; s < alone.size(); ++s) REQUIRE(alone[s] == block[(s + 3) * lanes + l]);
+  // Lanes at different periods of a grid of 70 steps per period (not a multiple of 4: the last
+  // group of a period is cut short and the next period starts a fresh group).
+  constexpr std::uint64_t steps_per_period = 70;
+  std::uint32_t trial[lanes], period[lanes];
+  for (int l = 0; l < lanes; ++l) {
+    trial[l] = std::uint32_t(100 + 3 * l);
+    period[l] = std::uint32_t(5 + l);
   }
-  // Another stream or seed gives other draws.
+  constexpr int groups = 18;  // one whole period: ceil(70 / 4)
+  std::vector<double> block(groups * 4 * lanes);
+  escapade::fill_normals<lanes>(99, trial, period, escapade::Stream::sde, 0, groups, block.data());
+  for (int l : {0, 5, lanes - 1}) {
+    // Steps 3 .. 69 of period[l], then the first step of the next period.
+    std::vector<double> alone(steps_per_period - 3 + 1);
+    escapade::normals_for_trial(99, trial[l], escapade::Stream::sde, steps_per_period,
+                                period[l] * steps_per_period + 3, alone.size(), alone.data());
+    for (std::size_t s = 0; s + 1 < alone.size(); ++s) REQUIRE(alone[s] == block[(s + 3) * lanes + l]);
+    std::uint32_t next_period[lanes];
+    for (auto& p : next_period) p = period[l] + 1;
+    std::uint32_t same[lanes];
+    for (auto& t : same) t = trial[l];
+    std::vector<double> next(4 * lanes);
+    escapade::fill_normals<lanes>(99, same, next_period, escapade::Stream::sde, 0, 1, next.data());
+    CHECK(alone.back() == next[0]);
+  }
+  // Another stream gives other draws.
   std::vector<double> other(groups * 4 * lanes);
-  escapade::fill_normals<lanes>(99, trial, escapade::Stream::resampling, 50, groups, other.data());
+  escapade::fill_normals<lanes>(99, trial, period, escapade::Stream::resampling, 0, groups, other.data());
   CHECK(other != block);
 }

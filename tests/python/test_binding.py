@@ -92,7 +92,7 @@ def test_escape_periods_agree_with_a_plain_numpy_euler_maruyama(paper_model):
     escape = np.full(trials, -1)
     center, radius = problem["capture_center"], problem["capture_radius"]
     for period in range(1, horizon + 1):
-        z = np.stack([escapade.normals(seed, t, (period - 1) * n, n) for t in range(trials)], axis=1)
+        z = np.stack([escapade.normals(seed, t, n, (period - 1) * n, n) for t in range(trials)], axis=1)
         for k in range(n):
             a = forcing[k] - m.eta * v - m.alpha * x - m.beta * x**3
             x, v = x + v * dt_eff, v + a * dt_eff + sigma * np.sqrt(dt_eff) * z[k]

@@ -62,17 +62,21 @@ TEST_CASE("Philox4x32-10 reproduces Random123's known-answer vectors", "[rng]") 
   CHECK(ten_round == 3);
 }
 
-TEST_CASE("The lane kernel draws the words of r123::Philox4x32 for each (seed, trial, step)", "[rng]") {
+TEST_CASE("The lane kernel draws the words of r123::Philox4x32 for each (seed, trial, period, step)", "[rng]") {
   constexpr int lanes = escapade::noise_lanes;
-  std::uint32_t trial[lanes];
-  for (int l = 0; l < lanes; ++l) trial[l] = 1000003u * std::uint32_t(l) + 7u;
+  std::uint32_t trial[lanes], period[lanes];
+  for (int l = 0; l < lanes; ++l) {
+    trial[l] = 1000003u * std::uint32_t(l) + 7u;
+    period[l] = 4000000000u - 977u * std::uint32_t(l);  // each lane at its own period
+  }
   for (std::uint64_t seed : {std::uint64_t(0), std::uint64_t(1), std::uint64_t(0xfedcba9876543210ULL)}) {
-    const std::uint64_t first_group = (std::uint64_t(1) << 32) - 1;  // crosses into the counter's high word
+    const std::uint32_t first_group = 17453;
     std::uint32_t words[2][4][lanes];
-    escapade::philox_words<lanes, 2>(seed, trial, escapade::Stream::sde, first_group, words);
+    escapade::philox_words<lanes, 2>(seed, trial, period, escapade::Stream::sde, first_group, words);
     for (int g = 0; g < 2; ++g)
       for (int l = 0; l < lanes; ++l) {
-        const auto w = escapade::philox_block(seed, trial[l], escapade::Stream::sde, first_group + g);
+        const std::uint64_t counter = (std::uint64_t(period[l]) << 32) | (first_group + g);
+        const auto w = escapade::philox_block(seed, trial[l], escapade::Stream::sde, counter);
         for (int k = 0; k < 4; ++k) REQUIRE(words[g][k][l] == w.v[k]);
       }
   }

@@ -1,13 +1,12 @@
 #pragma once
-// One lockstep block of Monte Carlo trials: Euler-Maruyama from the start point, the escape
-// detector at every phase-0 section crossing, until each trial has escaped, diverged, or reached
-// the horizon. A trial's noise depends only on (seed, trial, step), so its result does not depend
-// on the block, the thread or the order it runs in.
+// Monte Carlo trials through one lockstep block: Euler-Maruyama from the start point, the escape
+// detector at every phase-0 section crossing, until a trial has escaped, diverged or reached the
+// horizon; its lane then takes the next trial. A trial's noise depends only on (seed, trial,
+// period, step), so its result does not depend on the lane, the thread or the order it runs in.
 #include "escapade/poincare/escape_detector.hpp"
 #include "escapade/sde/euler_maruyama.hpp"
 #include "escapade/sde/lane_block.hpp"
 
-#include <algorithm>
 #include <cstdint>
 
 namespace escapade {
@@ -22,54 +21,59 @@ struct TrialResult {
   double x = 0.0, v = 0.0;
 };
 
-// Called at every section crossing with the period count and the block's states; returning false
-// stops the block (cancellation). Lanes that have finished hold x = v = 0.
+// Called at every section crossing with the block and which lanes hold a running trial;
+// returning false stops the run (cancellation).
 struct NoObserver {
-  template <int Lanes>
-  bool operator()(std::int64_t, const double (&)[Lanes], const double (&)[Lanes], const bool (&)[Lanes]) const {
+  template <class Block, int Lanes>
+  bool operator()(const Block&, const bool (&)[Lanes]) const {
     return true;
   }
 };
 
-template <class Model, int Lanes, class Observer = NoObserver>
-void run_trial_block(const EulerMaruyama<Model>& em, const EscapeDetector& detector, const State& start,
-                     std::uint64_t seed, const std::uint32_t (&trial)[Lanes], std::int64_t horizon,
-                     TrialResult (&out)[Lanes], Observer&& observe = {}) {
-  LaneBlock<EulerMaruyama<Model>, Lanes> block(em, seed, trial, start);
-  double (&x)[Lanes] = block.x;
-  double (&v)[Lanes] = block.v;
+// next_trial(t) sets t to the next trial to run and returns true, or returns false when none is
+// left; report(result) receives each trial as it ends. On cancellation the running trials are
+// reported censored where they stopped.
+template <class Model, int Lanes, class NextTrial, class Report, class Observer = NoObserver>
+void run_trials(const EulerMaruyama<Model>& em, const EscapeDetector& detector, const State& start,
+                std::uint64_t seed, std::int64_t horizon, NextTrial&& next_trial, Report&& report,
+                Observer&& observe = {}) {
+  LaneBlock<EulerMaruyama<Model>, Lanes> block(em, seed);
   double last_x[Lanes], last_v[Lanes];
   bool active[Lanes];
-  for (int l = 0; l < Lanes; ++l) {
-    last_x[l] = start[0];
-    last_v[l] = start[1];
-    active[l] = true;
-    out[l] = TrialResult{trial[l], Outcome::censored, horizon, 0.0, 0.0};
-  }
-  int remaining = Lanes;
-  for (std::int64_t period = 1; period <= horizon && remaining > 0; ++period) {
-    block.advance_to(period * em.grid.steps_per_period);
+  int running = 0;
+  auto take = [&](int l) {
+    std::uint32_t t = 0;
+    active[l] = next_trial(t);
+    block.start(l, t, active[l] ? start : State(0.0, 0.0));  // an idle lane steps from rest, finite
+    last_x[l] = block.x[l];
+    last_v[l] = block.v[l];
+    running += active[l];
+  };
+  for (int l = 0; l < Lanes; ++l) take(l);
+  while (running > 0) {
+    block.advance_period();
     for (int l = 0; l < Lanes; ++l) {
       if (!active[l]) continue;
-      const bool escaped = detector.destination.contains(x[l], v[l]);
-      const bool diverged = !escaped && detector.diverged(x[l]);
+      const std::int64_t period = block.periods(l);
+      const double x = block.x[l], v = block.v[l];
+      const bool escaped = detector.destination.contains(x, v);
+      const bool diverged = !escaped && detector.diverged(x);
       if (diverged) {
-        out[l] = TrialResult{trial[l], Outcome::diverged, period, last_x[l], last_v[l]};
+        report(TrialResult{block.trial(l), Outcome::diverged, period, last_x[l], last_v[l]});
       } else if (escaped || period == horizon) {
-        out[l] = TrialResult{trial[l], escaped ? Outcome::escaped : Outcome::censored, period, x[l], v[l]};
+        report(TrialResult{block.trial(l), escaped ? Outcome::escaped : Outcome::censored, period, x, v});
+      } else {
+        last_x[l] = x;
+        last_v[l] = v;
+        continue;
       }
-      last_x[l] = x[l];
-      last_v[l] = v[l];
-      if (escaped || diverged) {
-        active[l] = false;
-        x[l] = v[l] = 0.0;  // a finished lane keeps stepping in lockstep: keep it finite
-        --remaining;
-      }
+      --running;
+      take(l);
     }
-    if (!observe(period, x, v, active)) {  // cancelled: what was seen so far is censored here
+    if (!observe(block, active)) {
       for (int l = 0; l < Lanes; ++l)
-        if (active[l]) out[l] = TrialResult{trial[l], Outcome::censored, period, x[l], v[l]};
-      break;
+        if (active[l]) report(TrialResult{block.trial(l), Outcome::censored, block.periods(l), block.x[l], block.v[l]});
+      return;
     }
   }
 }

@@ -1,12 +1,13 @@
 #pragma once
 // Counter-based standard normals: Philox4x32-10 (Random123) keyed by (seed, trial) and counted
-// by step, so any draw of any trial is a pure function of (seed, trial, step, stream): trials can
-// run on any thread in any order, and one trial can be replayed alone.
+// by forcing period and step within it, so any draw of any trial is a pure function of (seed,
+// trial, period, step, stream): trials can run on any thread in any order, a lane that finishes
+// its trial can take the next one at any section crossing, and one trial can be replayed alone.
 //
 // Layout of one Philox call:   key     = (trial, seed low 32 bits)
-//                              counter = (group low, group high, seed high 32 bits, stream)
-// and its four 32-bit words give the normals of steps 4*group .. 4*group+3 by Box-Muller on the
-// pairs (w0, w1) and (w2, w3). The transform uses its own polynomial log and sincos (no libm, no
+//                              counter = (group, period, seed high 32 bits, stream)
+// and its four 32-bit words give the normals of steps 4*group .. 4*group+3 of that period (the
+// trial's own period count, from 0) by Box-Muller on the pairs (w0, w1) and (w2, w3). The transform uses its own polynomial log and sincos (no libm, no
 // std::*_distribution), so the draws are the same on every standard library.
 #include <Random123/philox.h>
 
@@ -112,11 +113,12 @@ inline void philox4x32_10(std::uint32_t& c0, std::uint32_t& c1, std::uint32_t& c
   }
 }
 
-// The raw Philox block for one (seed, trial, stream, group), through Random123 itself: the
-// reference the tests hold the vectorised rounds against.
+// The raw Philox block for one (seed, trial, stream, counter), through Random123 itself: the
+// reference the tests hold the vectorised rounds against. The noise of step 4 g + j of period p
+// is word j of counter (p << 32) | g.
 inline r123::Philox4x32::ctr_type philox_block(std::uint64_t seed, std::uint32_t trial, Stream stream,
-                                               std::uint64_t group) {
-  const r123::Philox4x32::ctr_type ctr = {{std::uint32_t(group), std::uint32_t(group >> 32),
+                                               std::uint64_t counter) {
+  const r123::Philox4x32::ctr_type ctr = {{std::uint32_t(counter), std::uint32_t(counter >> 32),
                                            std::uint32_t(seed >> 32), std::uint32_t(stream)}};
   const r123::Philox4x32::key_type key = {{trial, std::uint32_t(seed)}};
   return r123::Philox4x32()(ctr, key);
@@ -158,19 +160,18 @@ inline void philox4x32_10_x16(__m512i (&c)[Chains][4], __m512i k0, __m512i k1) {
 }
 #endif
 
-// The four Philox words of `Groups` consecutive groups for each lane: words[group][k][lane].
+// The four Philox words of `Groups` consecutive groups of each lane's period: words[group][k][lane].
 template <int Lanes, int Groups>
-inline void philox_words(std::uint64_t seed, const std::uint32_t (&trial)[Lanes], Stream stream,
-                         std::uint64_t first_group, std::uint32_t (&words)[Groups][4][Lanes]) {
+inline void philox_words(std::uint64_t seed, const std::uint32_t (&trial)[Lanes], const std::uint32_t (&period)[Lanes],
+                         Stream stream, std::uint32_t first_group, std::uint32_t (&words)[Groups][4][Lanes]) {
   const std::uint32_t seed_lo = std::uint32_t(seed), seed_hi = std::uint32_t(seed >> 32);
 #if defined(__AVX512F__)
   if constexpr (Lanes % 16 == 0) {
     for (int l = 0; l < Lanes; l += 16) {
       __m512i c[Groups][4];
       for (int g = 0; g < Groups; ++g) {
-        const std::uint64_t group = first_group + std::uint64_t(g);
-        c[g][0] = _mm512_set1_epi32(int(std::uint32_t(group)));
-        c[g][1] = _mm512_set1_epi32(int(std::uint32_t(group >> 32)));
+        c[g][0] = _mm512_set1_epi32(int(first_group + std::uint32_t(g)));
+        c[g][1] = _mm512_loadu_si512(period + l);
         c[g][2] = _mm512_set1_epi32(int(seed_hi));
         c[g][3] = _mm512_set1_epi32(int(stream));
       }
@@ -181,30 +182,27 @@ inline void philox_words(std::uint64_t seed, const std::uint32_t (&trial)[Lanes]
     return;
   }
 #endif
-  for (int g = 0; g < Groups; ++g) {
-    const std::uint64_t group = first_group + std::uint64_t(g);
+  for (int g = 0; g < Groups; ++g)
     for (int l = 0; l < Lanes; ++l) {
-      std::uint32_t w0 = std::uint32_t(group), w1 = std::uint32_t(group >> 32), w2 = seed_hi,
-                    w3 = std::uint32_t(stream);
+      std::uint32_t w0 = first_group + std::uint32_t(g), w1 = period[l], w2 = seed_hi, w3 = std::uint32_t(stream);
       philox4x32_10(w0, w1, w2, w3, trial[l], seed_lo);
       words[g][0][l] = w0;
       words[g][1][l] = w1;
       words[g][2][l] = w2;
       words[g][3][l] = w3;
     }
-  }
 }
 
-// Normals for `Lanes` trials at once, for steps 4*first_group .. 4*(first_group+groups)-1, written
-// step-major: out[step_offset * Lanes + lane]. Every lane runs the same instructions, so a lane's
-// draws do not depend on its neighbours or on where the block starts.
+// Normals for `Lanes` trials at once, for steps 4*first_group .. 4*(first_group+groups)-1 of each
+// lane's period, written step-major: out[step_offset * Lanes + lane]. Every lane runs the same
+// instructions, so a lane's draws do not depend on its neighbours or on where the block starts.
 template <int Lanes>
-inline void fill_normals(std::uint64_t seed, const std::uint32_t (&trial)[Lanes], Stream stream,
-                         std::uint64_t first_group, int groups, double* __restrict out) {
+inline void fill_normals(std::uint64_t seed, const std::uint32_t (&trial)[Lanes], const std::uint32_t (&period)[Lanes],
+                         Stream stream, std::uint32_t first_group, int groups, double* __restrict out) {
   constexpr int chains = 2;
   alignas(64) std::uint32_t words[chains][4][Lanes];
   for (int g = 0; g < groups; g += chains) {
-    philox_words<Lanes, chains>(seed, trial, stream, first_group + std::uint64_t(g), words);
+    philox_words<Lanes, chains>(seed, trial, period, stream, first_group + std::uint32_t(g), words);
     for (int j = 0; j < chains && g + j < groups; ++j) {
       double* __restrict block = out + std::size_t(g + j) * 4 * Lanes;
 #pragma omp simd
@@ -221,21 +219,20 @@ inline void fill_normals(std::uint64_t seed, const std::uint32_t (&trial)[Lanes]
   }
 }
 
-// The normals of one trial, steps first_step .. first_step+count-1: the same kernel with the
-// trial in every lane, so a replayed draw equals the ensemble's bit for bit.
-inline void normals_for_trial(std::uint64_t seed, std::uint32_t trial, Stream stream, std::uint64_t first_step,
-                              std::size_t count, double* out) {
+// The normals of one trial for its steps first_step .. first_step+count-1, counted from its start
+// on a grid of steps_per_period: the same kernel with the trial in every lane, so a replayed draw
+// equals the ensemble's bit for bit.
+inline void normals_for_trial(std::uint64_t seed, std::uint32_t trial, Stream stream, std::uint64_t steps_per_period,
+                              std::uint64_t first_step, std::size_t count, double* out) {
   constexpr int lanes = noise_lanes;
-  std::uint32_t trials[lanes];
+  std::uint32_t trials[lanes], periods[lanes];
   for (auto& t : trials) t = trial;
   double block[4 * lanes];
-  std::size_t written = 0;
-  std::uint64_t group = first_step / 4;
-  unsigned skip = unsigned(first_step % 4);
-  while (written < count) {
-    fill_normals<lanes>(seed, trials, stream, group++, 1, block);
-    for (unsigned k = skip; k < 4 && written < count; ++k) out[written++] = block[k * lanes];
-    skip = 0;
+  for (std::size_t i = 0; i < count;) {
+    const std::uint64_t step = first_step + i, k = step % steps_per_period;
+    for (auto& p : periods) p = std::uint32_t(step / steps_per_period);
+    fill_normals<lanes>(seed, trials, periods, stream, std::uint32_t(k / 4), 1, block);
+    for (std::uint64_t j = k % 4; j < 4 && k - k % 4 + j < steps_per_period && i < count; ++j) out[i++] = block[j * lanes];
   }
 }
 

@@ -1,10 +1,10 @@
 #pragma once
-// A lockstep block of trajectories with their noise: the states of `Lanes` trials and a buffer of
-// their normals, refilled 256 steps at a time, advanced by a stepper to any later step. The
-// normals of step k come from counter group k / 4, so where a block stops and restarts does not
-// change a single draw.
-#include "escapade/rng/normal_stream.hpp"
+// A lockstep block of trajectories with their noise: the states of `Lanes` trials, each with its
+// own period count, sharing the step within the forcing period, and a buffer of their normals
+// refilled 256 steps at a time. At a section crossing any lane can start a new trial: its noise
+// is keyed by its own (trial, period), so where and when a trial runs changes no draw.
 #include "escapade/model/duffing.hpp"
+#include "escapade/rng/normal_stream.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -14,39 +14,55 @@ namespace escapade {
 template <class Stepper, int Lanes>
 class LaneBlock {
  public:
-  LaneBlock(const Stepper& stepper, std::uint64_t seed, const std::uint32_t (&trial)[Lanes], const State& start)
-      : stepper_(stepper), seed_(seed) {
-    for (int l = 0; l < Lanes; ++l) {
-      trial_[l] = trial[l];
-      x[l] = start[0];
-      v[l] = start[1];
-    }
+  LaneBlock(const Stepper& stepper, std::uint64_t seed) : stepper_(stepper), seed_(seed) {
+    for (int l = 0; l < Lanes; ++l) start(l, 0, State(0.0, 0.0));
   }
 
-  void advance_to(std::int64_t end) {
-    while (step_ < end) {
-      if (step_ == buffered_until_) {
-        fill_normals<Lanes>(seed_, trial_, Stream::sde, std::uint64_t(step_ / 4), chunk_groups, z_);
-        buffered_until_ = step_ + chunk_steps;
+  // Starts `trial` in lane l from y; only at a section crossing, where every trial's period begins.
+  void start(int l, std::uint32_t trial, const State& y) {
+    trial_[l] = trial;
+    period_[l] = 0;
+    x[l] = y[0];
+    v[l] = y[1];
+    buffered_until_ = k_;  // the buffer holds the old trial's draws
+  }
+
+  // Advances every lane `count` steps; each period end counts a period for every lane.
+  void advance(std::int64_t count) {
+    const std::int64_t n = stepper_.grid.steps_per_period;
+    while (count > 0) {
+      if (k_ == buffered_until_) {
+        const int groups = int(std::min<std::int64_t>(chunk_groups, (n - k_ + 3) / 4));
+        fill_normals<Lanes>(seed_, trial_, period_, Stream::sde, std::uint32_t(k_ / 4), groups, z_);
+        buffer_start_ = k_;
+        buffered_until_ = std::min<std::int64_t>(k_ + 4 * groups, n);
       }
-      const int count = int(std::min(end, buffered_until_) - step_);
-      stepper_.template advance<Lanes>(x, v, step_, count, z_ + (chunk_steps - (buffered_until_ - step_)) * Lanes);
-      step_ += count;
+      const std::int64_t steps = std::min(count, buffered_until_ - k_);
+      stepper_.template advance<Lanes>(x, v, k_, int(steps), z_ + (k_ - buffer_start_) * Lanes);
+      k_ += steps;
+      count -= steps;
+      if (k_ == n) {
+        k_ = buffer_start_ = buffered_until_ = 0;
+        for (auto& p : period_) ++p;
+      }
     }
   }
 
-  std::int64_t step() const { return step_; }
+  // To the next phase-0 section crossing.
+  void advance_period() { advance(stepper_.grid.steps_per_period - k_); }
+
+  std::uint32_t trial(int l) const { return trial_[l]; }
+  std::uint32_t periods(int l) const { return period_[l]; }  // periods completed by lane l's trial
 
   double x[Lanes], v[Lanes];
 
  private:
   static constexpr int chunk_groups = 64;  // 256 steps: 32 KiB of normals for 16 lanes
-  static constexpr int chunk_steps = 4 * chunk_groups;
   const Stepper& stepper_;
   std::uint64_t seed_;
-  std::uint32_t trial_[Lanes];
-  std::int64_t step_ = 0, buffered_until_ = 0;
-  alignas(64) double z_[chunk_steps * Lanes];
+  std::uint32_t trial_[Lanes], period_[Lanes];
+  std::int64_t k_ = 0, buffer_start_ = 0, buffered_until_ = 0;  // k_: step within the period
+  alignas(64) double z_[4 * chunk_groups * Lanes];
 };
 
 }  // namespace escapade
