@@ -65,24 +65,28 @@ TEST_CASE("Euler-Maruyama on Ornstein-Uhlenbeck: stationary variance of the sche
 }
 
 TEST_CASE("Euler-Maruyama has weak order 1", "[sde]") {
-  // E v(1)^2 from v(0) = 0 for OU is sigma^2 (1 - exp(-2 theta)) / (2 theta); the weak error should
-  // halve with dt. 2^17 independent paths give a standard error of 0.002 on E v^2 (0.43).
+  // E v(1)^2 from v(0) = 0 for OU is sigma^2 (1 - exp(-2 theta)) / (2 theta). The scheme's own value
+  // after n steps is sigma^2 dt (1 - r^(2n)) / (1 - r^2), r = 1 - theta dt, whose error is
+  // theta dt E v^2 + O(dt^2): the test checks the simulation against that closed form at two steps,
+  // and the ratio of the errors against the closed form's. 2^17 paths: standard error 0.002.
   const double theta = 1.0, sigma = 1.0;
   const double exact = sigma * sigma * (1 - std::exp(-2 * theta)) / (2 * theta);
-  std::vector<double> error, se;
+  std::vector<double> error, predicted, se;
   for (double dt : {0.2, 0.1}) {
     const Duffing ou{theta, 0.0, 0.0, 0.0, 2 * escapade::pi};
     const EulerMaruyama<Duffing> em(ou, StepGrid::for_model(ou, dt), sigma);
     const Moment m = mean_v2(em, 8192, 0, em.grid.steps_per_period, 1, 5);
+    const double r = 1 - theta * em.grid.dt;
+    const double scheme = sigma * sigma * em.grid.dt * (1 - std::pow(r, 2.0 * double(em.grid.steps_per_period))) / (1 - r * r);
+    CHECK(std::fabs(m.mean - scheme) < 4 * m.std_error);
     error.push_back(m.mean - exact);
+    predicted.push_back(scheme - exact);
     se.push_back(m.std_error);
   }
-  // The scheme overestimates the variance (its damping per step is 1 - theta dt, whose square
-  // falls short of exp(-2 theta dt)): +0.064 at dt = 0.2, +0.030 at dt = 0.1.
   const double ratio = error[0] / error[1];
   const double ratio_se = ratio * std::sqrt(std::pow(se[0] / error[0], 2) + std::pow(se[1] / error[1], 2));
-  CHECK(error[0] > 0);
-  CHECK(std::fabs(ratio - 2.0) < std::max(4 * ratio_se, 0.25));  // 0.25: the O(dt^2) term at dt = 0.2
+  CHECK(std::fabs(ratio - predicted[0] / predicted[1]) < 4 * ratio_se);
+  CHECK(std::fabs(std::log2(predicted[0] / predicted[1]) - EulerMaruyama<Duffing>::weak_order) < 0.15);
 }
 
 TEST_CASE("Linear damped oscillator with velocity noise: var v = sigma^2 / (2 eta)", "[sde]") {
