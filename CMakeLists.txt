@@ -47,6 +47,7 @@ endif()
 
 # --- escapade::escapade: ensemble runner, statistics, output ----------------------------------
 add_library(escapade STATIC
+  src/continuation/frequency_response.cpp
   src/mc/ensemble.cpp
   src/mc/escape_problem.cpp
   src/mc/statistics.cpp
@@ -58,6 +59,8 @@ target_link_libraries(escapade PUBLIC escapade::core OpenMP::OpenMP_CXX nlohmann
 # --- command line ---------------------------------------------------------------------------------
 add_executable(escape_mc src/cli/escape_mc.cpp)
 target_link_libraries(escape_mc PRIVATE escapade::escapade CLI11::CLI11)
+add_executable(frequency_response src/cli/frequency_response.cpp)
+target_link_libraries(frequency_response PRIVATE escapade::escapade CLI11::CLI11)
 
 if(ESCAPADE_BUILD_PYTHON)
   add_subdirectory(bindings)
@@ -76,7 +79,7 @@ include(CMakePackageConfigHelpers)
 set(ESCAPADE_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Escapade")
 install(TARGETS escapade_core escapade EXPORT EscapadeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS escape_mc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS escape_mc frequency_response RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/escapade DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES "${PROJECT_BINARY_DIR}/include/escapade/version.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/escapade)
 install(EXPORT EscapadeTargets NAMESPACE escapade:: DESTINATION ${ESCAPADE_CMAKE_DIR})

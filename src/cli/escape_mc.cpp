@@ -6,6 +6,7 @@
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/mc/statistics.hpp"
 #include "escapade/version.hpp"
+#include "model_options.hpp"
 
 #include <CLI/CLI.hpp>
 #include <unistd.h>
@@ -153,11 +154,7 @@ int main(int argc, char** argv) {
                ": Monte Carlo escape times of x'' + eta x' + alpha x + beta x^3 = F cos(Omega t) + sigma xi\n"
                "between its high- and low-amplitude periodic attractors (Euler-Maruyama, Philox noise)."};
   app.option_defaults()->always_capture_default();
-  app.add_option("--eta", o.model.eta, "damping");
-  app.add_option("--alpha", o.model.alpha, "linear stiffness");
-  app.add_option("--beta", o.model.beta, "cubic stiffness (negative: softening)");
-  app.add_option("-F,--forcing", o.model.F, "forcing amplitude F");
-  app.add_option("--Omega", o.model.Omega, "forcing frequency (nondimensional; 0.9 is 18 Hz for f_n = 20 Hz)");
+  cli::add_model_options(app, o.model);
   app.add_option("--sigma", o.run.sigma, "noise intensity");
   app.add_option("--trials", o.run.trials, "number of trials");
   app.add_option("--first-trial", o.run.first_trial, "index of the first trial (to split a study over machines)");
@@ -174,16 +171,8 @@ int main(int argc, char** argv) {
   app.add_option("--json", o.json_path, "JSON summary output");
   app.add_flag("!--no-progress", o.progress, "no progress line on stderr");
   app.set_version_flag("--version", std::string(version));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "escape_mc: error: %s\n", e.what());
-    return 2;
-  }
+  int exit_code = 0;
+  if (!cli::parse(app, argc, argv, "escape_mc", exit_code)) return exit_code;
   try {
     return run(o);
   } catch (const std::invalid_argument& e) {

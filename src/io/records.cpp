@@ -2,6 +2,7 @@
 
 #include "escapade/version.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 
@@ -22,6 +23,7 @@ nlohmann::json to_json(const PeriodicOrbit& o) {
   for (int i = 0; i < 2; ++i) mu.push_back({o.multipliers[i].real(), o.multipliers[i].imag()});
   return {{"section_point", state(o.y0)},
           {"stability", to_string(o.stability)},
+          {"floquet_type", to_string(o.type)},
           {"floquet_multipliers", mu},
           {"first_harmonic_amplitude", o.amplitude},
           {"max_abs_x", o.max_abs_x},
@@ -71,6 +73,51 @@ nlohmann::json run_settings(const EscapeProblem& p, const EnsembleSettings& s, c
           {"seed", s.seed},
           {"rng", "philox4x32-10, key (trial, seed lo), counter (step in period / 4, period, seed hi, stream 0), box-muller"},
           {"start", to_string(p.start)}};
+}
+
+namespace {
+nlohmann::json special(const SpecialPoint& p, double f_n) {
+  nlohmann::json j = to_json(p.orbit);
+  j["name"] = p.name;
+  j["Omega"] = p.omega;
+  j["f_hz"] = p.omega * f_n;
+  return j;
+}
+}  // namespace
+
+nlohmann::json to_json(const FrequencyResponse& r) {
+  const ContinuationSettings& s = r.settings;
+  nlohmann::json folds = nlohmann::json::array(), doublings = nlohmann::json::array();
+  for (const SpecialPoint& p : r.folds) folds.push_back(special(p, s.f_n));
+  for (const SpecialPoint& p : r.period_doublings) doublings.push_back(special(p, s.f_n));
+  nlohmann::json j = {{"version", version},
+                      {"model", to_json(r.model)},
+                      {"method", "pseudo-arclength continuation of the phase-0 period map (RK4 with variational equations)"},
+                      {"settings", {{"omega_min", s.omega_min}, {"omega_max", s.omega_max}, {"initial_step", s.initial_step},
+                                    {"min_step", s.min_step}, {"max_step", s.max_step}, {"steps_per_period", s.steps_per_period},
+                                    {"tolerance", s.tolerance}, {"special_tolerance", s.special_tolerance}, {"f_n", s.f_n}}},
+                      {"points", r.points.size()},
+                      {"period_map_evaluations", r.period_map_evaluations},
+                      {"folds", folds},
+                      {"period_doublings", doublings}};
+  if (r.folds.size() == 2) {
+    const double lo = std::min(r.folds[0].omega, r.folds[1].omega), hi = std::max(r.folds[0].omega, r.folds[1].omega);
+    j["bistable_range"] = {{"Omega", {lo, hi}}, {"f_hz", {lo * s.f_n, hi * s.f_n}}};
+  }
+  return j;
+}
+
+void write_response_csv(std::ostream& out, const FrequencyResponse& r, const nlohmann::json& settings) {
+  out << "# frequency_response; settings: " << settings.dump() << "\n";
+  out << "Omega,f_hz,x0,v0,amplitude,max_abs_x,mu1_re,mu1_im,mu2_re,mu2_im,stability,floquet_type,branch\n";
+  out << std::setprecision(17);
+  for (const ResponsePoint& p : r.points) {
+    const PeriodicOrbit& o = p.orbit;
+    out << p.omega << ',' << p.omega * r.settings.f_n << ',' << o.y0[0] << ',' << o.y0[1] << ',' << o.amplitude << ','
+        << o.max_abs_x << ',' << o.multipliers[0].real() << ',' << o.multipliers[0].imag() << ','
+        << o.multipliers[1].real() << ',' << o.multipliers[1].imag() << ',' << to_string(o.stability) << ','
+        << to_string(o.type) << ',' << p.branch << '\n';
+  }
 }
 
 void write_trials_csv(std::ostream& out, const std::vector<TrialResult>& trials, const nlohmann::json& settings) {

@@ -20,11 +20,28 @@ inline const char* to_string(Stability s) {
   }
 }
 
+// The finer Floquet type: a node has real multipliers, a focus a complex pair; a saddle has one
+// real multiplier above +1 (a fold on its branch), a flip saddle one below -1 (past a period
+// doubling).
+enum class FloquetType { stable_node, stable_focus, saddle, flip_saddle, unstable_node, unstable_focus };
+
+inline const char* to_string(FloquetType t) {
+  switch (t) {
+    case FloquetType::stable_node: return "stable node";
+    case FloquetType::stable_focus: return "stable focus";
+    case FloquetType::saddle: return "saddle";
+    case FloquetType::flip_saddle: return "flip saddle";
+    case FloquetType::unstable_node: return "unstable node";
+    default: return "unstable focus";
+  }
+}
+
 struct PeriodicOrbit {
   State y0;                               // phase-0 section point
   Matrix2 monodromy;
   Eigen::Vector2cd multipliers;           // Floquet multipliers, largest modulus first
   Stability stability = Stability::stable;
+  FloquetType type = FloquetType::stable_focus;
   double amplitude = 0.0;                 // first-harmonic amplitude of x
   double max_abs_x = 0.0;
   int newton_iterations = 0;
@@ -37,6 +54,15 @@ struct ShootingOptions {
   double tolerance = 1e-12;  // on |P(y0) - y0|
 };
 
+inline FloquetType floquet_type(const Eigen::Vector2cd& mu) {
+  const bool complex_pair = std::abs(mu[0].imag()) > 1e-12 * std::abs(mu[0]);
+  const double a = std::abs(mu[0]), b = std::abs(mu[1]);
+  if (a < 1.0 && b < 1.0) return complex_pair ? FloquetType::stable_focus : FloquetType::stable_node;
+  if (a >= 1.0 && b >= 1.0) return complex_pair ? FloquetType::unstable_focus : FloquetType::unstable_node;
+  const std::complex<double> outside = a >= 1.0 ? mu[0] : mu[1];
+  return outside.real() < 0.0 ? FloquetType::flip_saddle : FloquetType::saddle;
+}
+
 inline Stability classify(const Eigen::Vector2cd& mu) {
   const double a = std::abs(mu[0]), b = std::abs(mu[1]);
   if (a < 1.0 && b < 1.0) return Stability::stable;
@@ -44,9 +70,8 @@ inline Stability classify(const Eigen::Vector2cd& mu) {
   return Stability::unstable;
 }
 
-template <class Model>
-PeriodicOrbit describe_orbit(const Model& model, const State& y0, const ShootingOptions& opt = {}) {
-  const FlowResult f = flow_with_variations(model, y0, 0.0, 1, opt.steps_per_period);
+// The orbit through y0 as seen from one period of its flow.
+inline PeriodicOrbit orbit_from_flow(const State& y0, const FlowResult& f) {
   PeriodicOrbit orbit;
   orbit.y0 = y0;
   orbit.monodromy = f.phi;
@@ -54,10 +79,16 @@ PeriodicOrbit describe_orbit(const Model& model, const State& y0, const Shooting
   if (std::abs(mu[1]) > std::abs(mu[0])) std::swap(mu[0], mu[1]);
   orbit.multipliers = mu;
   orbit.stability = classify(mu);
+  orbit.type = floquet_type(mu);
   orbit.amplitude = std::abs(f.first_harmonic);
   orbit.max_abs_x = f.max_abs_x;
   orbit.residual = (f.y - y0).norm();
   return orbit;
+}
+
+template <class Model>
+PeriodicOrbit describe_orbit(const Model& model, const State& y0, const ShootingOptions& opt = {}) {
+  return orbit_from_flow(y0, flow_with_variations(model, y0, 0.0, 1, opt.steps_per_period));
 }
 
 // Newton from a guess; empty when it does not converge (the guess was outside the orbit's reach).

@@ -64,15 +64,16 @@ inline std::vector<State> capture_samples(const CaptureBall& ball) {
   return points;
 }
 
+// The ball lies on the section through time t0 (phase Omega t0): the samples start there.
 template <class Model>
 CaptureCheck check_capture(const Model& model, const CaptureBall& ball, int periods = 600, double tolerance = 1e-3,
-                           int steps_per_period = 256) {
+                           int steps_per_period = 256, double t0 = 0.0) {
   CaptureCheck check;
   check.periods = periods;
   const std::vector<State> points = capture_samples(ball);
   check.samples = int(points.size());
   for (const State& p : points) {
-    const State end = flow(model, p, 0.0, periods, steps_per_period);
+    const State end = flow(model, p, t0, periods, steps_per_period);
     const double d = (end - ball.center).norm();
     check.worst_distance = std::isfinite(d) ? std::max(check.worst_distance, d) : std::numeric_limits<double>::infinity();
   }
@@ -81,17 +82,18 @@ CaptureCheck check_capture(const Model& model, const CaptureBall& ball, int peri
 }
 
 // The largest safe ball found by shrinking from half the distance between the destination and
-// the nearest other orbit on the section.
+// the nearest other orbit on the section. On the section through time t0, destination.y0 and
+// `others` are the orbits' points at t0.
 template <class Model>
 CaptureBall safe_capture_ball(const Model& model, const PeriodicOrbit& destination, const std::vector<State>& others,
-                              CaptureCheck* check_out = nullptr) {
+                              CaptureCheck* check_out = nullptr, double t0 = 0.0) {
   double nearest = std::numeric_limits<double>::infinity();
   for (const State& o : others) nearest = std::min(nearest, (o - destination.y0).norm());
   CaptureBall ball{destination.y0, 0.5 * nearest};
-  CaptureCheck check = check_capture(model, ball);
+  CaptureCheck check = check_capture(model, ball, 600, 1e-3, 256, t0);
   for (int i = 0; i < 30 && !check.safe; ++i) {
     ball.radius *= 0.8;
-    check = check_capture(model, ball);
+    check = check_capture(model, ball, 600, 1e-3, 256, t0);
   }
   if (check_out) *check_out = check;
   return ball;

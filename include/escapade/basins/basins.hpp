@@ -1,0 +1,89 @@
+#pragma once
+// Basins of attraction of the noise-free forced oscillator on one Poincare section: every point
+// of a grid in (x, v) at the section phase theta = Omega t0 mod 2 pi is followed under the flow,
+// one forcing period at a time, until its section point falls into a stable periodic orbit's
+// capture ball (a safe ball: the flow carries all of it to the orbit), runs away past the
+// divergence bound, or reaches the period limit undecided.
+//
+// Grid points run in lockstep lanes of fixed-step RK4 that share the step within the period and
+// a table of the forcing at every RK4 stage; a lane whose point is decided takes the next one at
+// the following section crossing. Every lane runs the same instructions, so a point's label
+// depends neither on its lane nor on the thread that ran it.
+#include "escapade/orbit/shooting.hpp"
+#include "escapade/poincare/escape_detector.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace escapade {
+
+struct BasinSettings {
+  double x_min = -1.5, x_max = 1.5, v_min = -1.5, v_max = 1.5;
+  int nx = 401, nv = 401;
+  double phase = 0.0;            // section phase theta = Omega t mod 2 pi, radians (any real: taken mod 2 pi)
+  int max_periods = 3000;        // a point still undecided after this many periods is undetermined
+  int steps_per_period = 128;    // fixed RK4 steps per forcing period
+  double divergence_bound = 10.0;  // |x| at a section crossing past which (or not finite) a point diverged
+  int threads = 0;               // OpenMP threads; 0: omp_get_max_threads()
+};
+
+struct BasinAttractor {
+  State section_point;           // the orbit's point on the section at the settings' phase
+  double capture_radius = 0.0;   // radius of its safe capture ball around section_point
+  std::string name;              // "high"/"low" for two orbits, else "attractor0", "attractor1", ...
+  // Added: the orbit's phase-0 point and the check of its capture ball (64 sample points, 600
+  // periods at 256 RK4 steps from the section; safe when all end within 1e-3 of the orbit).
+  State phase0_point;
+  CaptureCheck capture_check;
+};
+
+struct BasinResult {
+  BasinSettings settings;        // as given, phase as given
+  std::vector<double> x, v;      // axes: x[j] = ((nx-1-j) x_min + j x_max)/(nx-1), same for v
+  // nv rows x nx columns, row-major, row i = v[i], column j = x[j]. Label a < attractors.size():
+  // captured by attractors[a]; attractors.size(): diverged; attractors.size() + 1: undetermined.
+  std::vector<std::uint8_t> labels;
+  std::vector<BasinAttractor> attractors;  // in the order of the orbits given
+  std::vector<double> fractions;           // per label: attractors..., diverged, undetermined
+  std::vector<std::int64_t> counts;        // per label, as fractions
+  double seconds = 0.0;                    // wall time of compute_basins
+
+  std::uint8_t diverged_label() const { return std::uint8_t(attractors.size()); }
+  std::uint8_t undetermined_label() const { return std::uint8_t(attractors.size() + 1); }
+  std::int64_t undetermined() const { return counts.empty() ? 0 : counts.back(); }
+  std::uint8_t label(int i, int j) const { return labels[std::size_t(i) * std::size_t(settings.nx) + std::size_t(j)]; }
+};
+
+// Throws std::invalid_argument on bad settings (nx or nv < 2, an empty or inverted box, a
+// non-positive step count, period limit or bound, negative threads) and on an empty or unstable
+// orbit list (at most 250 orbits). The capture ball of each orbit starts at half the distance to
+// the nearest other orbit on the section: the other orbits given and every period-1 orbit
+// find_period_one_orbits finds (the saddles between them), and shrinks until safe. `progress`,
+// when given, counts decided grid points as the run goes (any thread may read it).
+BasinResult compute_basins(const Duffing& model, const std::vector<PeriodicOrbit>& stable_orbits,
+                           const BasinSettings& settings, std::atomic<std::int64_t>* progress = nullptr);
+
+// The settings' checks alone (the same std::invalid_argument messages), for a command line to
+// fail before its outputs are opened.
+void validate(const BasinSettings& settings);
+
+// The orbit's point at time t (t >= 0) from its phase-0 point: fixed-step RK4 at `steps_per_period`
+// steps per period (at least one step).
+State orbit_point_at(const Duffing& model, const State& phase0_point, double t, int steps_per_period = 2048);
+
+// safe_capture_ball and check_capture (escape_detector.hpp) on the section at `phase`, the same
+// search (start at half the distance to the nearest of `others`, shrink by 0.8 up to 30 times,
+// the same 64 samples, 600 periods of RK4 at 256 steps, safe when all end within 1e-3), with
+// the samples integrated in lockstep lanes on the tabulated forcing: a hundred times faster,
+// equal up to rounding.
+CaptureCheck check_capture_lanes(const Duffing& model, const CaptureBall& ball, double phase, int periods = 600,
+                                 double tolerance = 1e-3, int steps_per_period = 256);
+CaptureBall safe_capture_ball_lanes(const Duffing& model, const State& center, const std::vector<State>& others,
+                                    double phase, CaptureCheck* check_out = nullptr);
+
+// The names compute_basins gives `count` orbits sorted by the given amplitudes.
+std::vector<std::string> attractor_names(const std::vector<PeriodicOrbit>& orbits);
+
+}  // namespace escapade

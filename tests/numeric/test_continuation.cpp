@@ -1,0 +1,80 @@
+// The continued frequency response against exact results (the linear oscillator, Liouville, the
+// fold conditions), against shooting at a fixed Omega, and against the symmetry of the model.
+#include "escapade/continuation/frequency_response.hpp"
+#include "escapade/orbit/attractors.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace escapade;
+
+TEST_CASE("Linear oscillator: the continued amplitude is F / sqrt((1 - Omega^2)^2 + (eta Omega)^2)", "[continuation]") {
+  const Duffing linear{0.009, 1.0, 0.0, 0.007, 0.9};
+  const FrequencyResponse r = continue_frequency_response(linear, {});
+  CHECK(r.folds.empty());
+  REQUIRE(r.points.size() > 20);
+  CHECK(r.points.front().omega == Approx(0.75));
+  CHECK(r.points.back().omega > 1.04);  // the whole range, across the resonance
+  for (const ResponsePoint& p : r.points) {
+    const double k = 1 - p.omega * p.omega, d = linear.eta * p.omega;
+    CHECK(std::fabs(p.orbit.amplitude - linear.F / std::sqrt(k * k + d * d)) < 1e-9);
+    CHECK(p.branch == "single");
+  }
+}
+
+TEST_CASE("The paper's model: one curve through two folds, low, saddle and high branches", "[continuation]") {
+  const Duffing m;  // beta = -0.48, F = 0.007, eta = 0.009
+  const FrequencyResponse r = continue_frequency_response(m, {});
+  REQUIRE(r.folds.size() == 2);
+  const SpecialPoint& up = r.folds[0];
+  const SpecialPoint& down = r.folds[1];
+  CHECK(up.name == "jump-up");
+  CHECK(down.name == "jump-down");
+  INFO("jump-down " << down.omega << ", jump-up " << up.omega);
+  // The paper's bistable range is about 16.6 to 19.6 Hz (Omega 0.83 to 0.98) for f_n = 20 Hz; the
+  // identified model reproduces it within the fit's accuracy.
+  CHECK(down.omega == Approx(0.83).margin(0.02));
+  CHECK(up.omega == Approx(0.98).margin(0.02));
+  SECTION("at each fold det(M - I) = 0 and a multiplier is +1") {
+    for (const SpecialPoint& f : r.folds) {
+      CHECK(std::fabs((f.orbit.monodromy - Matrix2::Identity()).determinant()) < 1e-9);
+      CHECK(std::abs(f.orbit.multipliers[0] - 1.0) < 1e-6);
+      CHECK(f.orbit.residual < 1e-10);
+    }
+  }
+  SECTION("Liouville at every point") {
+    for (const ResponsePoint& p : r.points) {
+      Duffing at = m;
+      at.Omega = p.omega;
+      CHECK(std::fabs(p.orbit.monodromy.determinant() - std::exp(-m.eta * at.period())) < 1e-10);
+    }
+  }
+  SECTION("branches: stable low, saddle between the folds, stable high") {
+    for (const ResponsePoint& p : r.points) {
+      if (p.branch == "saddle") CHECK(p.orbit.stability == Stability::saddle);
+      if (p.branch == "low" || p.branch == "high") CHECK(p.orbit.stability == Stability::stable);
+      if (p.branch == "saddle") CHECK(p.omega > down.omega - 1e-9);
+      if (p.branch == "saddle") CHECK(p.omega < up.omega + 1e-9);
+    }
+    CHECK(r.points.front().branch == "low");
+    CHECK(r.points.back().branch == "high");
+  }
+  SECTION("the curve passes through the orbits shooting finds at Omega = 0.9") {
+    Duffing at = m;
+    at.Omega = 0.9;
+    const auto orbits = find_period_one_orbits(at);
+    REQUIRE(orbits.size() == 3);
+    for (const PeriodicOrbit& o : orbits) {
+      double best = 1.0;
+      for (std::size_t i = 1; i < r.points.size(); ++i) {
+        const ResponsePoint &a = r.points[i - 1], &b = r.points[i];
+        if ((a.omega - 0.9) * (b.omega - 0.9) > 0) continue;
+        const double w = (0.9 - a.omega) / (b.omega - a.omega);
+        const State y = (1 - w) * a.orbit.y0 + w * b.orbit.y0;
+        best = std::min(best, (y - o.y0).norm());
+      }
+      CHECK(best < 1e-3);  // linear interpolation between curve points spaced <= 0.02 apart
+    }
+  }
+}
