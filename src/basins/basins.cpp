@@ -14,13 +14,11 @@ namespace escapade {
 
 namespace {
 
-// Lanes of one lockstep block: four AVX-512 registers of doubles. The lane loop runs once per
+// Lanes of one lockstep block: eight AVX-512 registers of doubles. The lane loop runs once per
 // RK4 step over all of them; its independent iterations hide the latency of the step's chain of
-// dependent multiply-adds, which a single register's worth of lanes would leave exposed.
-#ifndef BASIN_LANES
-#define BASIN_LANES 64
-#endif
-constexpr int lanes = BASIN_LANES;
+// dependent multiply-adds, which one register's worth of lanes would leave exposed (measured on
+// a 1000 x 1000 grid: 8 lanes 5.5 s, 16 2.8 s, 32 2.0 s, 64 1.8 s of CPU).
+constexpr int lanes = 64;
 
 double section_angle(double phase) {
   double theta = std::fmod(phase, 2.0 * pi);
@@ -239,9 +237,13 @@ BasinResult compute_basins(const Duffing& model, const std::vector<PeriodicOrbit
   validate(settings);
   if (stable_orbits.empty()) throw std::invalid_argument("no stable orbit to compute basins of");
   if (stable_orbits.size() > 250) throw std::invalid_argument("too many orbits for 8-bit labels");
-  for (const PeriodicOrbit& o : stable_orbits)
+  for (std::size_t a = 0; a < stable_orbits.size(); ++a) {
+    const PeriodicOrbit& o = stable_orbits[a];
     if (o.stability != Stability::stable || !o.y0.allFinite())
       throw std::invalid_argument("compute_basins needs stable orbits; one given is " + std::string(to_string(o.stability)));
+    for (std::size_t b = 0; b < a; ++b)
+      if ((stable_orbits[b].y0 - o.y0).norm() < 1e-7) throw std::invalid_argument("two of the orbits given coincide");
+  }
 
   BasinResult r;
   r.settings = settings;
@@ -285,6 +287,7 @@ BasinResult compute_basins(const Duffing& model, const std::vector<PeriodicOrbit
   const PeriodStepper stepper(model, theta, settings.steps_per_period);
   std::atomic<std::int64_t> next{0};
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  r.threads = threads;
   std::uint8_t* labels = r.labels.data();
 #pragma omp parallel num_threads(threads)
   run_block<lanes>(stepper, classify, r.x, r.v, next, labels, progress);

@@ -9,6 +9,7 @@
 #include "escapade/io/npy.hpp"
 #include "escapade/orbit/attractors.hpp"
 #include "escapade/version.hpp"
+#include "model_options.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -101,9 +103,13 @@ int run(Options o) {
   std::vector<PeriodicOrbit> stable;
   for (const PeriodicOrbit& p : orbits)
     if (p.stability == Stability::stable) stable.push_back(p);
-  if (stable.empty())
-    throw std::invalid_argument("no stable period-1 orbit found at Omega = " + std::to_string(o.model.Omega));
-  if (o.out_prefix.empty()) throw std::invalid_argument("--out-prefix must not be empty");
+  if (stable.empty()) {
+    char omega[32];
+    std::snprintf(omega, sizeof omega, "%.6g", o.model.Omega);
+    throw std::invalid_argument(std::string("no stable period-1 orbit found at Omega = ") + omega);
+  }
+  if (o.out_prefix.empty() || o.out_prefix.back() == '/' || std::filesystem::is_directory(o.out_prefix))
+    throw std::invalid_argument("--out-prefix must name a file prefix (PATH gives PATH.npy and PATH.json), not a directory");
   // Both outputs open before the run: an unwritable path fails now, and leaves nothing.
   const std::string npy_path = o.out_prefix + ".npy", json_path = o.out_prefix + ".json";
   AtomicFile npy(npy_path), json(json_path);
@@ -161,7 +167,8 @@ int run(Options o) {
        {{"x_min", s.x_min}, {"x_max", s.x_max}, {"v_min", s.v_min}, {"v_max", s.v_max}, {"nx", s.nx}, {"nv", s.nv},
         {"phase", s.phase}, {"phase_mod_2pi", theta}, {"section_time", theta / o.model.Omega},
         {"max_periods", s.max_periods}, {"steps_per_period", s.steps_per_period},
-        {"divergence_bound", s.divergence_bound}, {"threads", s.threads}, {"integrator", "RK4, fixed step"}}},
+        {"divergence_bound", s.divergence_bound}, {"threads", s.threads}, {"threads_used", r.threads},
+        {"integrator", "classical RK4, fixed step, forcing tabulated per stage"}}},
       {"labels",
        {{"file", npy_path}, {"dtype", "uint8"}, {"shape", {s.nv, s.nx}},
         {"layout", "C order: row i is v[i], column j is x[j]"}}},
@@ -206,13 +213,10 @@ int main(int argc, char** argv) {
                "(\"high\"/\"low\" by amplitude when there are two), then diverged, then undetermined; see PREFIX.json."};
   app.option_defaults()->always_capture_default();
   BasinSettings& s = o.settings;
-  app.add_option("--eta", o.model.eta, "damping");
-  app.add_option("--alpha", o.model.alpha, "linear stiffness");
-  app.add_option("--beta", o.model.beta, "cubic stiffness (negative: softening)");
-  app.add_option("-F,--forcing", o.model.F, "forcing amplitude F");
-  auto* omega = app.add_option("--Omega", o.model.Omega, "forcing frequency (nondimensional)");
+  cli::add_model_options(app, o.model);
+  CLI::Option* omega = app.get_option("--Omega");
   auto* hz = app.add_option("--frequency-hz", o.frequency_hz, "forcing frequency in Hz: Omega = f / fn");
-  app.add_option("--fn", o.fn, "natural frequency in Hz, for --frequency-hz");
+  app.add_option("--fn", o.fn, "natural frequency in Hz, for --frequency-hz")->needs(hz);
   hz->excludes(omega);
   app.add_option("--x-min", s.x_min, "box: smallest x");
   app.add_option("--x-max", s.x_max, "box: largest x");
@@ -228,16 +232,8 @@ int main(int argc, char** argv) {
   app.add_option("--out-prefix", o.out_prefix, "writes PATH.npy (labels) and PATH.json (sidecar)");
   app.add_flag("!--no-progress", o.progress, "no progress line on stderr");
   app.set_version_flag("--version", std::string(version));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "basins: error: %s\n", e.what());
-    return 2;
-  }
+  int exit_code = 0;
+  if (!cli::parse(app, argc, argv, "basins", exit_code)) return exit_code;
   o.by_frequency = hz->count() > 0;
   try {
     return run(o);

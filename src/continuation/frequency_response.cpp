@@ -1,5 +1,6 @@
 #include "escapade/continuation/frequency_response.hpp"
 
+#include "escapade/continuation/analytic.hpp"
 #include "escapade/orbit/attractors.hpp"
 
 #include <Eigen/Dense>
@@ -183,6 +184,38 @@ FrequencyResponse continue_frequency_response(const Duffing& model, const Contin
   }
   name_branches(r, fold_index);
   return r;
+}
+
+std::vector<PeriodicOrbit> orbits_at(const FrequencyResponse& r, double omega, const ShootingOptions& options) {
+  Duffing at = r.model;
+  at.Omega = omega;
+  std::vector<PeriodicOrbit> orbits;
+  for (std::size_t i = 1; i < r.points.size(); ++i) {
+    const ResponsePoint &a = r.points[i - 1], &b = r.points[i];
+    if ((a.omega - omega) * (b.omega - omega) > 0.0 || a.omega == b.omega) continue;
+    const double w = (omega - a.omega) / (b.omega - a.omega);
+    const auto orbit = shoot(at, (1 - w) * a.orbit.y0 + w * b.orbit.y0, options);
+    if (!orbit) continue;
+    const bool known = std::any_of(orbits.begin(), orbits.end(),
+                                   [&](const PeriodicOrbit& o) { return (o.y0 - orbit->y0).norm() < 1e-7; });
+    if (!known) orbits.push_back(*orbit);
+  }
+  std::sort(orbits.begin(), orbits.end(),
+            [](const PeriodicOrbit& a, const PeriodicOrbit& b) { return a.amplitude < b.amplitude; });
+  return orbits;
+}
+
+std::vector<PeriodicOrbit> continued_orbits(const Duffing& model, const ShootingOptions& options) {
+  ContinuationSettings s;
+  const double resonance = std::sqrt(std::max(model.alpha, 1e-12));
+  s.omega_min = 0.75 * std::min(model.Omega, resonance);
+  double top = std::max(model.Omega, resonance);
+  if (model.beta != 0.0 && model.alpha > 0.0)
+    for (double f : harmonic_balance_folds(model, s.omega_min, 3.0 * top).omega) top = std::max(top, f);
+  s.omega_max = 1.1 * top;
+  s.steps_per_period = 256;  // the curve only guides; shooting at Omega gives the accuracy
+  s.tolerance = 1e-9;
+  return orbits_at(continue_frequency_response(model, s), model.Omega, options);
 }
 
 }  // namespace escapade

@@ -1,5 +1,7 @@
 #include "escapade/mc/escape_problem.hpp"
 
+#include "escapade/continuation/frequency_response.hpp"
+
 #include <stdexcept>
 #include <string>
 
@@ -9,7 +11,7 @@ EscapeProblem make_escape_problem(const Duffing& model, StartAttractor start, do
                                   double divergence_bound) {
   if (!(capture_radius >= 0.0)) throw std::invalid_argument("capture radius must be >= 0 (0 picks a safe one)");
   if (!(divergence_bound > 0.0)) throw std::invalid_argument("divergence bound must be positive");
-  const auto attractors = bistable_attractors(model);
+  const auto attractors = bistable_attractors(continued_orbits(model));
   if (!attractors)
     throw std::invalid_argument("Omega = " + std::to_string(model.Omega) +
                                 " has no bistability (two stable period-1 orbits and a saddle); no " +

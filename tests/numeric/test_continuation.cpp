@@ -78,3 +78,22 @@ TEST_CASE("The paper's model: one curve through two folds, low, saddle and high 
     }
   }
 }
+
+TEST_CASE("Continued orbits find all three orbits near the jump-down fold, where guesses miss one", "[continuation]") {
+  // At Omega = 0.85 the saddle lies within 0.01 in amplitude of the high orbit (the jump-down fold
+  // is at 0.832): shooting from harmonic-balance guesses lands on the high orbit from both sides.
+  const Duffing m{0.009, 1.0, -0.48, 0.007, 0.85};
+  const auto orbits = continued_orbits(m);
+  REQUIRE(orbits.size() == 3);
+  CHECK(orbits[0].stability == Stability::stable);
+  CHECK(orbits[1].stability == Stability::saddle);
+  CHECK(orbits[2].stability == Stability::stable);
+  for (const PeriodicOrbit& o : orbits) {
+    CHECK(o.residual < 1e-11);
+    CHECK((flow(m, o.y0, 0.0, 1, 8192) - o.y0).norm() < 1e-9);  // a fixed point on a finer grid
+  }
+  CHECK(bistable_attractors(orbits));
+  // Outside the bistable range, one orbit.
+  CHECK(continued_orbits(Duffing{0.009, 1.0, -0.48, 0.007, 0.8}).size() == 1);
+  CHECK(continued_orbits(Duffing{0.009, 1.0, -0.48, 0.007, 1.0}).size() == 1);
+}

@@ -48,7 +48,8 @@ struct BasinResult {
   std::vector<BasinAttractor> attractors;  // in the order of the orbits given
   std::vector<double> fractions;           // per label: attractors..., diverged, undetermined
   std::vector<std::int64_t> counts;        // per label, as fractions
-  double seconds = 0.0;                    // wall time of compute_basins
+  int threads = 0;                         // OpenMP threads the grid ran on
+  double seconds = 0.0;                    // wall time of compute_basins (orbit search, balls, grid)
 
   std::uint8_t diverged_label() const { return std::uint8_t(attractors.size()); }
   std::uint8_t undetermined_label() const { return std::uint8_t(attractors.size() + 1); }
@@ -57,8 +58,8 @@ struct BasinResult {
 };
 
 // Throws std::invalid_argument on bad settings (nx or nv < 2, an empty or inverted box, a
-// non-positive step count, period limit or bound, negative threads) and on an empty or unstable
-// orbit list (at most 250 orbits). The capture ball of each orbit starts at half the distance to
+// non-positive step count, period limit or bound, negative threads) and on an empty orbit list,
+// one not stable, two that coincide, or more than 250. The capture ball of each orbit starts at half the distance to
 // the nearest other orbit on the section: the other orbits given and every period-1 orbit
 // find_period_one_orbits finds (the saddles between them), and shrinks until safe. `progress`,
 // when given, counts decided grid points as the run goes (any thread may read it).
@@ -83,7 +84,8 @@ CaptureCheck check_capture_lanes(const Duffing& model, const CaptureBall& ball, 
 CaptureBall safe_capture_ball_lanes(const Duffing& model, const State& center, const std::vector<State>& others,
                                     double phase, CaptureCheck* check_out = nullptr);
 
-// The names compute_basins gives `count` orbits sorted by the given amplitudes.
+// The names compute_basins gives the orbits, in their order: "high" and "low" by amplitude for
+// two, else "attractor0", "attractor1", ...
 std::vector<std::string> attractor_names(const std::vector<PeriodicOrbit>& orbits);
 
 }  // namespace escapade

@@ -48,4 +48,13 @@ struct FrequencyResponse {
 // found there or the continuation cannot proceed (the step falls below min_step).
 FrequencyResponse continue_frequency_response(const Duffing& model, const ContinuationSettings& settings = {});
 
+// The orbits where the curve crosses `omega`, each refined by shooting at that Omega; sorted by
+// amplitude.
+std::vector<PeriodicOrbit> orbits_at(const FrequencyResponse& response, double omega, const ShootingOptions& options = {});
+
+// Every period-1 orbit at model.Omega, found by continuing from a quarter of the way below the
+// lower of Omega and the linear resonance, past the harmonic-balance folds, then shooting at each
+// crossing: unlike guesses, it does not miss an orbit near a fold.
+std::vector<PeriodicOrbit> continued_orbits(const Duffing& model, const ShootingOptions& options = {});
+
 }  // namespace escapade

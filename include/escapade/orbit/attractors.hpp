@@ -67,18 +67,24 @@ struct Attractors {
   PeriodicOrbit high, low, saddle;
 };
 
-// The bistable triple, or empty when this Omega does not have exactly two stable period-1 orbits
-// and a saddle between them.
-inline std::optional<Attractors> bistable_attractors(const Duffing& m, const ShootingOptions& opt = {}) {
+// The bistable triple among the given period-1 orbits, or empty when they are not exactly two
+// stable orbits and a saddle between them.
+inline std::optional<Attractors> bistable_attractors(const std::vector<PeriodicOrbit>& orbits) {
   std::vector<PeriodicOrbit> stable, saddles;
-  for (const PeriodicOrbit& o : find_period_one_orbits(m, opt))
-    (o.stability == Stability::stable ? stable : saddles).push_back(o);
+  for (const PeriodicOrbit& o : orbits) (o.stability == Stability::stable ? stable : saddles).push_back(o);
   if (stable.size() != 2 || saddles.empty()) return std::nullopt;
+  if (stable[0].amplitude > stable[1].amplitude) std::swap(stable[0], stable[1]);
   Attractors a{stable[1], stable[0], saddles.front()};
   // The saddle between them: the one whose amplitude lies between the two attractors'.
   for (const PeriodicOrbit& s : saddles)
     if (s.amplitude > a.low.amplitude && s.amplitude < a.high.amplitude) a.saddle = s;
   return a;
+}
+
+// The same from the orbits that shooting from harmonic-balance guesses finds: quick, but it can
+// miss an orbit near a fold, where the library's continued_orbits does not.
+inline std::optional<Attractors> bistable_attractors(const Duffing& m, const ShootingOptions& opt = {}) {
+  return bistable_attractors(find_period_one_orbits(m, opt));
 }
 
 }  // namespace escapade
