@@ -1,4 +1,6 @@
 // escapade._core: the library to Python, results as numpy arrays. Long runs release the GIL.
+#include "escapade/continuation/analytic.hpp"
+#include "escapade/continuation/frequency_response.hpp"
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/mc/statistics.hpp"
 #include "escapade/rng/normal_stream.hpp"
@@ -21,6 +23,23 @@ py::array_t<double> state_array(const State& y) {
   return py::array_t<double>(2, y.data());
 }
 
+py::array_t<double> vector_array(const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); }
+
+py::dict curve_dict(const AnalyticCurve& c) {
+  py::dict d;
+  d["amplitude"] = vector_array(c.amplitude);
+  d["omega"] = vector_array(c.omega);
+  d["sign"] = py::array_t<int>(c.sign.size(), c.sign.data());
+  return d;
+}
+
+py::dict folds_dict(const AnalyticFolds& f) {
+  py::dict d;
+  d["omega"] = vector_array(f.omega);
+  d["amplitude"] = vector_array(f.amplitude);
+  return d;
+}
+
 py::dict orbit_dict(const PeriodicOrbit& o) {
   const py::array_t<std::complex<double>> mu(2, o.multipliers.data());
   py::array_t<double> m({2, 2});
@@ -32,6 +51,7 @@ py::dict orbit_dict(const PeriodicOrbit& o) {
   d["monodromy"] = m;
   d["multipliers"] = mu;
   d["stability"] = to_string(o.stability);
+  d["floquet_type"] = to_string(o.type);
   d["amplitude"] = o.amplitude;
   d["max_abs_x"] = o.max_abs_x;
   d["residual"] = o.residual;
@@ -135,6 +155,56 @@ py::dict replay(const Duffing& model, double sigma, std::uint32_t trial, std::in
   return d;
 }
 
+py::dict response_dict(const FrequencyResponse& r) {
+  const std::size_t n = r.points.size();
+  py::array_t<double> omega(n), x0(n), v0(n), amplitude(n), max_abs_x(n);
+  py::array_t<std::complex<double>> mu({py::ssize_t(n), py::ssize_t(2)});
+  auto om = omega.mutable_unchecked<1>();
+  auto xs = x0.mutable_unchecked<1>();
+  auto vs = v0.mutable_unchecked<1>();
+  auto am = amplitude.mutable_unchecked<1>();
+  auto mx = max_abs_x.mutable_unchecked<1>();
+  auto mm = mu.mutable_unchecked<2>();
+  py::list stability, branch;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ResponsePoint& p = r.points[i];
+    om(i) = p.omega;
+    xs(i) = p.orbit.y0[0];
+    vs(i) = p.orbit.y0[1];
+    am(i) = p.orbit.amplitude;
+    mx(i) = p.orbit.max_abs_x;
+    mm(i, 0) = p.orbit.multipliers[0];
+    mm(i, 1) = p.orbit.multipliers[1];
+    stability.append(to_string(p.orbit.stability));
+    branch.append(p.branch);
+  }
+  auto specials = [&](const std::vector<SpecialPoint>& points) {
+    py::list out;
+    for (const SpecialPoint& p : points) {
+      py::dict d = orbit_dict(p.orbit);
+      d["name"] = p.name;
+      d["omega"] = p.omega;
+      d["f_hz"] = p.omega * r.settings.f_n;
+      out.append(d);
+    }
+    return out;
+  };
+  py::dict d;
+  d["omega"] = omega;
+  d["f_hz"] = py::array_t<double>(omega.attr("__mul__")(r.settings.f_n));
+  d["x0"] = x0;
+  d["v0"] = v0;
+  d["amplitude"] = amplitude;
+  d["max_abs_x"] = max_abs_x;
+  d["multipliers"] = mu;
+  d["stability"] = stability;
+  d["branch"] = branch;
+  d["folds"] = specials(r.folds);
+  d["period_doublings"] = specials(r.period_doublings);
+  d["f_n"] = r.settings.f_n;
+  return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -203,6 +273,56 @@ PYBIND11_MODULE(_core, m) {
   m.def("replay_trial", &replay, py::arg("model"), py::arg("sigma"), py::arg("trial"), py::arg("periods") = 5000,
         py::arg("dt") = 1e-4, py::arg("seed") = 1, py::arg("start") = "high", py::arg("capture_radius") = 0.0,
         "One trial alone, with its section point after every period.");
+
+  m.def(
+      "frequency_response",
+      [](const Duffing& model, double omega_min, double omega_max, double f_n, double max_step, int steps_per_period) {
+        ContinuationSettings s;
+        s.omega_min = omega_min;
+        s.omega_max = omega_max;
+        s.f_n = f_n;
+        s.max_step = max_step;
+        s.steps_per_period = steps_per_period;
+        FrequencyResponse r;
+        {
+          py::gil_scoped_release release;
+          r = continue_frequency_response(model, s);
+        }
+        return response_dict(r);
+      },
+      py::arg("model"), py::arg("omega_min") = 0.75, py::arg("omega_max") = 1.05, py::arg("f_n") = 20.0,
+      py::arg("max_step") = 0.02, py::arg("steps_per_period") = 1024,
+      "The period-1 frequency response by pseudo-arclength continuation: arrays along the curve, the folds\n"
+      "(jump-up, jump-down) and period doublings.");
+
+  m.def(
+      "continued_orbits",
+      [](const Duffing& model) {
+        py::list out;
+        for (const PeriodicOrbit& o : continued_orbits(model)) out.append(orbit_dict(o));
+        return out;
+      },
+      py::arg("model"), "Every period-1 orbit at model.Omega, located on the continued curve (robust near folds).");
+
+  m.def(
+      "nayfeh_curve",
+      [](double beta, double F0, double eta, int points) { return curve_dict(nayfeh_curve(beta, F0, eta, points)); },
+      py::arg("beta"), py::arg("F0"), py::arg("eta"), py::arg("points") = 2000,
+      "Nayfeh's first-order curve Omega = 1 + 3/8 beta A^2 +- sqrt(F0^2/(4A^2) - eta^2/4).");
+  m.def(
+      "nayfeh_folds", [](double beta, double F0, double eta) { return folds_dict(nayfeh_folds(beta, F0, eta)); },
+      py::arg("beta"), py::arg("F0"), py::arg("eta"), "The folds of Nayfeh's curve.");
+  m.def(
+      "harmonic_balance_curve",
+      [](const Duffing& model, int points) { return curve_dict(harmonic_balance_curve(model, points)); },
+      py::arg("model"), py::arg("points") = 2000,
+      "Single-term harmonic balance keeping the full alpha - Omega^2 term.");
+  m.def(
+      "harmonic_balance_folds",
+      [](const Duffing& model, double omega_min, double omega_max) {
+        return folds_dict(harmonic_balance_folds(model, omega_min, omega_max));
+      },
+      py::arg("model"), py::arg("omega_min") = 0.3, py::arg("omega_max") = 2.0, "The folds of the harmonic-balance curve.");
 
   m.def(
       "normals",

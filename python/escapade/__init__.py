@@ -10,6 +10,12 @@ from ._core import (  # noqa: F401
     periodic_orbits,
     replay_trial,
     run_ensemble,
+    frequency_response,
+    continued_orbits,
+    nayfeh_curve,
+    nayfeh_folds,
+    harmonic_balance_curve,
+    harmonic_balance_folds,
     shoot,
 )
 
