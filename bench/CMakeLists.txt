@@ -1,2 +1,4 @@
 add_executable(bench_euler_maruyama euler_maruyama.cpp)
 target_link_libraries(bench_euler_maruyama PRIVATE escapade::escapade)
+add_executable(bench_frequency_response frequency_response.cpp)
+target_link_libraries(bench_frequency_response PRIVATE escapade::escapade)

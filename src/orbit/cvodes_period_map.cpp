@@ -213,11 +213,17 @@ PeriodicOrbit describe_cvodes_orbit(const Duffing& model, const State& y0, const
   return orbit;
 }
 
-// The RK4 shooter's tolerance, unless the solver's own tolerance puts the period map's noise floor
-// above it: step-size selection jitters P(y0) at about rtol |y|, and Newton cannot go below that.
-double residual_tolerance(const ShootingOptions& newton, const CvodesOptions& options, const State& y) {
-  return std::max(newton.tolerance, 10.0 * options.rtol * std::max(1.0, y.norm()));
-}
+// Step-size selection jitters the adaptive period map at about rtol |y|, so Newton may stall
+// above the RK4 shooter's tolerance; below this floor a stalled iterate is as good as it gets.
+double noise_floor(const CvodesOptions& options, const State& y) { return 10.0 * options.rtol * std::max(1.0, y.norm()); }
+
+// The smallest-residual iterate at the noise floor, returned if Newton stalls there.
+struct BestIterate {
+  State y;
+  CvodesFlow map;
+  double residual = std::numeric_limits<double>::infinity();
+  int visits = 0;  // iterations that reached the floor
+};
 
 }  // namespace
 
@@ -243,6 +249,13 @@ State cvodes_flow(const Duffing& model, const State& y0, double t0, double t1, c
 
 std::optional<PeriodicOrbit> shoot_cvodes(const Duffing& model, State y, const CvodesOptions& options) {
   const ShootingOptions newton;  // the RK4 shooter's iteration limit and residual tolerance
+  constexpr int stalled = 3;     // iterations at the noise floor without reaching the tolerance
+  BestIterate best;
+  auto orbit_at = [&](const State& y0, const CvodesFlow& map, int it) {
+    PeriodicOrbit orbit = describe_cvodes_orbit(model, y0, map);
+    orbit.newton_iterations = it;
+    return orbit;
+  };
   for (int it = 1; it <= newton.max_iterations; ++it) {
     CvodesFlow map;
     try {
@@ -252,15 +265,16 @@ std::optional<PeriodicOrbit> shoot_cvodes(const Duffing& model, State y, const C
     }
     const State g = map.y - y;
     if (!g.allFinite()) return std::nullopt;
-    if (g.norm() < residual_tolerance(newton, options, y)) {
-      PeriodicOrbit orbit = describe_cvodes_orbit(model, y, map);
-      orbit.newton_iterations = it;
-      return orbit;
+    if (g.norm() < newton.tolerance) return orbit_at(y, map, it);
+    if (g.norm() < noise_floor(options, y)) {
+      if (g.norm() < best.residual) best = BestIterate{y, map, g.norm(), best.visits};
+      if (++best.visits == stalled) return orbit_at(best.y, best.map, it);
     }
     const State dy = (map.phi - Matrix2::Identity()).fullPivLu().solve(-g);
     // Damped step, as in shoot: the softening oscillator's period map is steep far from an orbit.
     y += std::min(1.0, 0.5 / std::max(dy.norm(), 1e-300)) * dy;
   }
+  if (best.visits > 0) return orbit_at(best.y, best.map, newton.max_iterations);
   return std::nullopt;
 }
 
