@@ -1,5 +1,6 @@
 // The continued frequency response against exact results (the linear oscillator, Liouville, the
 // fold conditions), against shooting at a fixed Omega, and against the symmetry of the model.
+#include "escapade/continuation/analytic.hpp"
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/orbit/attractors.hpp"
 
@@ -96,4 +97,28 @@ TEST_CASE("Continued orbits find all three orbits near the jump-down fold, where
   // Outside the bistable range, one orbit.
   CHECK(continued_orbits(Duffing{0.009, 1.0, -0.48, 0.007, 0.8}).size() == 1);
   CHECK(continued_orbits(Duffing{0.009, 1.0, -0.48, 0.007, 1.0}).size() == 1);
+}
+
+TEST_CASE("Weakly nonlinear limit: the continued folds approach the analytic ones", "[continuation]") {
+  // eta, beta and F scaled together by lambda from the paper's values keep two folds while the
+  // nonlinearity shrinks like lambda; Nayfeh's first-order folds then err by O(lambda^2).
+  double previous_down = 1.0, previous_up = 1.0;
+  for (double lambda : {1.0, 0.3, 0.1, 0.03}) {
+    const Duffing m{0.009 * lambda, 1.0, -0.48 * lambda, 0.007 * lambda, 0.9};
+    ContinuationSettings s;
+    s.omega_min = 0.8;
+    const FrequencyResponse r = continue_frequency_response(m, s);
+    REQUIRE(r.folds.size() == 2);
+    const AnalyticFolds nayfeh = nayfeh_folds(m.beta, m.F, m.eta);
+    REQUIRE(nayfeh.omega.size() == 2);
+    const double down = std::fabs(r.folds[1].omega - nayfeh.omega[0]);  // folds[1] is jump-down
+    const double up = std::fabs(r.folds[0].omega - nayfeh.omega[1]);
+    INFO("lambda " << lambda << ": jump-down error " << down << ", jump-up error " << up);
+    CHECK(down < previous_down);
+    CHECK(up < previous_up);
+    CHECK(down < 0.1 * lambda * lambda);  // 0.059 at lambda = 1
+    CHECK(up < 1e-3 * lambda * lambda);   // 3.2e-4 at lambda = 1
+    previous_down = down;
+    previous_up = up;
+  }
 }
