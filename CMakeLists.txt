@@ -25,6 +25,7 @@ find_package(Random123 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
+find_package(SUNDIALS 6 REQUIRED)
 
 # --- escapade::core: header-only model, noise, steppers, orbits, detector ---------------------
 configure_file(include/escapade/version.hpp.in "${PROJECT_BINARY_DIR}/include/escapade/version.hpp" @ONLY)
@@ -47,20 +48,27 @@ endif()
 
 # --- escapade::escapade: ensemble runner, statistics, output ----------------------------------
 add_library(escapade STATIC
+  src/basins/basins.cpp
   src/continuation/frequency_response.cpp
   src/mc/ensemble.cpp
   src/mc/escape_problem.cpp
   src/mc/statistics.cpp
+  src/orbit/cvodes_period_map.cpp
   src/io/atomic_file.cpp
+  src/io/npy.cpp
   src/io/records.cpp)
 add_library(escapade::escapade ALIAS escapade)
-target_link_libraries(escapade PUBLIC escapade::core OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+target_link_libraries(escapade PUBLIC escapade::core OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
+  PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+          SUNDIALS::sunmatrixdense_shared)
 
 # --- command line ---------------------------------------------------------------------------------
 add_executable(escape_mc src/cli/escape_mc.cpp)
 target_link_libraries(escape_mc PRIVATE escapade::escapade CLI11::CLI11)
 add_executable(frequency_response src/cli/frequency_response.cpp)
 target_link_libraries(frequency_response PRIVATE escapade::escapade CLI11::CLI11)
+add_executable(basins src/cli/basins.cpp)
+target_link_libraries(basins PRIVATE escapade::escapade CLI11::CLI11)
 
 if(ESCAPADE_BUILD_PYTHON)
   add_subdirectory(bindings)
@@ -79,7 +87,7 @@ include(CMakePackageConfigHelpers)
 set(ESCAPADE_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Escapade")
 install(TARGETS escapade_core escapade EXPORT EscapadeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS escape_mc frequency_response RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS escape_mc frequency_response basins RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/escapade DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES "${PROJECT_BINARY_DIR}/include/escapade/version.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/escapade)
 install(EXPORT EscapadeTargets NAMESPACE escapade:: DESTINATION ${ESCAPADE_CMAKE_DIR})

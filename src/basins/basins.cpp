@@ -250,6 +250,7 @@ BasinResult compute_basins(const Duffing& model, const std::vector<PeriodicOrbit
   r.x = make_axis(settings.x_min, settings.x_max, settings.nx);
   r.v = make_axis(settings.v_min, settings.v_max, settings.nv);
   const double theta = section_angle(settings.phase), t0 = theta / model.Omega;
+  r.section_phase = theta;
 
   // Neighbours on the section: the given orbits and every period-1 orbit the finder reaches.
   std::vector<State> neighbours0;

@@ -125,7 +125,7 @@ int run(Options o) {
 
   write_npy(npy.stream(), r.labels, {std::size_t(s.nv), std::size_t(s.nx)});
 
-  const double theta = std::fmod(std::fmod(s.phase, 2 * pi) + 2 * pi, 2 * pi);
+  const double theta = r.section_phase;
   nlohmann::json attractors = nlohmann::json::array(), legend, fractions, counts;
   for (std::size_t a = 0; a < r.attractors.size(); ++a) {
     const BasinAttractor& b = r.attractors[a];
@@ -170,7 +170,7 @@ int run(Options o) {
         {"divergence_bound", s.divergence_bound}, {"threads", s.threads}, {"threads_used", r.threads},
         {"integrator", "classical RK4, fixed step, forcing tabulated per stage"}}},
       {"labels",
-       {{"file", npy_path}, {"dtype", "uint8"}, {"shape", {s.nv, s.nx}},
+       {{"file", std::filesystem::path(npy_path).filename().string()}, {"dtype", "uint8"}, {"shape", {s.nv, s.nx}},
         {"layout", "C order: row i is v[i], column j is x[j]"}}},
       {"axes",
        {{"x", axis(s.x_min, s.x_max, s.nx)}, {"v", axis(s.v_min, s.v_max, s.nv)},
@@ -184,7 +184,12 @@ int run(Options o) {
       {"seconds", r.seconds}};
   json.stream() << summary.dump(2) << "\n";
   npy.commit();
-  json.commit();
+  try {
+    json.commit();
+  } catch (...) {
+    std::remove(npy_path.c_str());  // the labels without their sidecar would be half a result
+    throw;
+  }
 
   std::printf("basins %s: Omega = %g, %d x %d grid, x in [%g, %g], v in [%g, %g], section phase %g\n", version,
               o.model.Omega, s.nx, s.nv, s.x_min, s.x_max, s.v_min, s.v_max, theta);

@@ -104,6 +104,22 @@ std::optional<Vec3> refine(const PeriodMapOnCurve& map, Vec3 u, Indicator indica
   return std::nullopt;
 }
 
+// Where Omega turns on the arc from u (tangent t) over arclength h: bisection on the tangent's
+// Omega component of corrected points. Slower than Newton, but it cannot leave the curve.
+std::optional<Vec3> bisect_fold(const PeriodMapOnCurve& map, const Vec3& u, const Vec3& t, double h, double tolerance) {
+  double lo = 0.0, hi = h;
+  std::optional<Vec3> best;
+  for (int it = 0; it < 60 && hi - lo > 1e-3 * tolerance; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    int iterations = 0;
+    const auto e = correct(map, u + mid * t, t, tolerance, iterations);
+    if (!e) return best;
+    best = e->u;
+    (tangent(e->jacobian, t)[2] * t[2] > 0.0 ? lo : hi) = mid;
+  }
+  return best;
+}
+
 double fold_indicator(const Matrix2& m) { return (m - Matrix2::Identity()).determinant(); }
 double doubling_indicator(const Matrix2& m) { return (m + Matrix2::Identity()).determinant(); }
 
@@ -163,7 +179,12 @@ FrequencyResponse continue_frequency_response(const Duffing& model, const Contin
     // A fold: Omega turns back (its tangent component changes sign).
     if (t[2] * t_next[2] < 0.0) {
       const double theta = t[2] / (t[2] - t_next[2]);
-      const auto fold = refine(map, u + theta * (u_next - u), fold_indicator, s.special_tolerance);
+      auto fold = refine(map, u + theta * (u_next - u), fold_indicator, s.special_tolerance);
+      if (!fold) {  // Newton's start was too far: bisect along the arc, then polish
+        const auto near = bisect_fold(map, u, t, h, s.tolerance);
+        if (near) fold = refine(map, *near, fold_indicator, s.special_tolerance);
+        if (!fold) fold = near;
+      }
       if (!fold) throw std::runtime_error("fold refinement failed near Omega = " + std::to_string(u[2]));
       r.folds.push_back({SpecialPoint::Kind::fold, (*fold)[2], map.orbit(*fold), "fold"});
       fold_index.push_back(r.points.size());

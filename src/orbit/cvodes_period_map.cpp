@@ -79,7 +79,7 @@ struct Problem {
   Duffing model;
   double scale = 1.0;
   std::string last_message;  // CVODES's last error text, for the exception
-  bool ran_away = false;     // the state left the runaway bound
+  bool ran_away = false;     // the state passed runaway_bound
 
   State rate(double s, const State& y) const { return scale * model.drift(scale * s, y); }
   Matrix2 jacobian(double s, const State& y) const { return scale * model.jacobian(scale * s, y); }
@@ -106,8 +106,9 @@ int jacobian(sunrealtype s, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vec
   return 0;
 }
 
-// Parameters 0 and 1 are the initial conditions, s' = J s. Parameter 2 is Omega in the phase
-// variable: g = f / Omega with f independent of Omega at fixed tau, so dg/dOmega = -g / Omega.
+// Parameters 0 and 1 are the initial conditions, s' = J s. Parameter 2 is Omega, used only in the
+// phase variable (scale = 1 / Omega): g = f / Omega, f independent of Omega at fixed tau, so
+// dg/dOmega = -g / Omega.
 int sensitivity_rhs(int, sunrealtype s, N_Vector y, N_Vector, int parameter, N_Vector ys, N_Vector ysdot,
                     void* data, N_Vector, N_Vector) {
   const Problem& p = *static_cast<const Problem*>(data);
@@ -121,8 +122,8 @@ void keep_message(int, const char*, const char* function, char* message, void* d
   static_cast<Problem*>(data)->last_message = std::string(function) + ": " + message;
 }
 
-// One CVODES integration from (s0, y0); owns every SUNDIALS object it creates. Members are
-// declared so that the solver memory goes first and the context last.
+// One CVODES integration from (s0, y0); owns every SUNDIALS object it creates. The member order
+// makes the solver memory be freed first and the context last.
 class Integrator {
  public:
   Integrator(const Duffing& model, double scale, const State& y0, double s0, const CvodesOptions& options)
@@ -215,7 +216,9 @@ PeriodicOrbit describe_cvodes_orbit(const Duffing& model, const State& y0, const
 
 // Step-size selection jitters the adaptive period map at about rtol |y|, so Newton may stall
 // above the RK4 shooter's tolerance; below this floor a stalled iterate is as good as it gets.
-double noise_floor(const CvodesOptions& options, const State& y) { return 10.0 * options.rtol * std::max(1.0, y.norm()); }
+double noise_floor(const CvodesOptions& options, const State& y) {
+  return 10.0 * options.rtol * std::max(1.0, y.norm());
+}
 
 // The smallest-residual iterate at the noise floor, returned if Newton stalls there.
 struct BestIterate {

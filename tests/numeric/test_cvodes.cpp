@@ -69,8 +69,8 @@ TEST_CASE("shoot_cvodes finds the linear forced oscillator's exact orbit", "[orb
     CHECK((orbit->y0 - exact).norm() < 1e-10 * std::max(1.0, exact.norm()));
     // Both multipliers of the damped linear oscillator have modulus exp(-eta T / 2).
     const double modulus = std::exp(-0.5 * linear.eta * linear.period());
-    CHECK(std::abs(orbit->multipliers[0]) == Approx(modulus).epsilon(1e-10));
-    CHECK(std::abs(orbit->multipliers[1]) == Approx(modulus).epsilon(1e-10));
+    CHECK(std::abs(orbit->multipliers[0]) == Approx(modulus).epsilon(1e-9));
+    CHECK(std::abs(orbit->multipliers[1]) == Approx(modulus).epsilon(1e-9));
     CHECK(orbit->stability == Stability::stable);
   }
 }

@@ -41,6 +41,7 @@ struct BasinAttractor {
 
 struct BasinResult {
   BasinSettings settings;        // as given, phase as given
+  double section_phase = 0.0;    // settings.phase reduced to [0, 2 pi); the section is t = section_phase / Omega mod T
   std::vector<double> x, v;      // axes: x[j] = ((nx-1-j) x_min + j x_max)/(nx-1), same for v
   // nv rows x nx columns, row-major, row i = v[i], column j = x[j]. Label a < attractors.size():
   // captured by attractors[a]; attractors.size(): diverged; attractors.size() + 1: undetermined.

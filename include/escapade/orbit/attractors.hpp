@@ -48,12 +48,17 @@ inline std::vector<double> harmonic_balance_amplitudes(const Duffing& m) {
 inline std::vector<PeriodicOrbit> find_period_one_orbits(const Duffing& m, const ShootingOptions& opt = {}) {
   std::vector<State> guesses;
   for (double A : harmonic_balance_amplitudes(m)) guesses.push_back(harmonic_balance_point(m, A));
-  const double top = std::isfinite(m.barrier()) ? m.barrier() : 2.0;
+  // Softening: orbits live inside the barrier. Otherwise scan past the static and the cubic
+  // amplitude scales of the forcing.
+  const bool softening = std::isfinite(m.barrier());
+  const double top = softening ? m.barrier()
+                               : 2.0 * std::max({1.0, m.F / std::max(std::fabs(m.alpha), 1e-12),
+                                                 m.beta != 0.0 ? std::cbrt(m.F / std::fabs(m.beta)) : 0.0});
   for (int i = 1; i <= 30; ++i) guesses.push_back(harmonic_balance_point(m, top * i / 31.0));
   std::vector<PeriodicOrbit> orbits;
   for (const State& g : guesses) {
     const auto orbit = shoot(m, g, opt);
-    if (!orbit || !(orbit->max_abs_x < top)) continue;
+    if (!orbit || (softening && !(orbit->max_abs_x < top))) continue;
     const bool known = std::any_of(orbits.begin(), orbits.end(),
                                    [&](const PeriodicOrbit& o) { return (o.y0 - orbit->y0).norm() < 1e-7; });
     if (!known) orbits.push_back(*orbit);
