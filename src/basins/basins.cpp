@@ -1,5 +1,6 @@
 #include "escapade/basins/basins.hpp"
 
+#include "escapade/continuation/frequency_response.hpp"
 #include "escapade/orbit/attractors.hpp"
 
 #include <omp.h>
@@ -252,10 +253,10 @@ BasinResult compute_basins(const Duffing& model, const std::vector<PeriodicOrbit
   const double theta = section_angle(settings.phase), t0 = theta / model.Omega;
   r.section_phase = theta;
 
-  // Neighbours on the section: the given orbits and every period-1 orbit the finder reaches.
+  // Neighbours on the section: the given orbits and every period-1 orbit on the continued curve.
   std::vector<State> neighbours0;
   for (const PeriodicOrbit& o : stable_orbits) neighbours0.push_back(o.y0);
-  for (const PeriodicOrbit& o : find_period_one_orbits(model)) {
+  for (const PeriodicOrbit& o : continued_orbits(model)) {
     const bool known = std::any_of(neighbours0.begin(), neighbours0.end(),
                                    [&](const State& p) { return (p - o.y0).norm() < 1e-7; });
     if (!known) neighbours0.push_back(o.y0);

@@ -7,6 +7,7 @@
 #include "escapade/basins/basins.hpp"
 #include "escapade/io/atomic_file.hpp"
 #include "escapade/io/npy.hpp"
+#include "escapade/continuation/frequency_response.hpp"
 #include "escapade/orbit/attractors.hpp"
 #include "escapade/version.hpp"
 #include "model_options.hpp"
@@ -99,7 +100,8 @@ int run(Options o) {
   }
   check_model(o);
   validate(o.settings);
-  const std::vector<PeriodicOrbit> orbits = find_period_one_orbits(o.model);
+  // The attractors are the stable orbits on the continued curve at this Omega.
+  const std::vector<PeriodicOrbit> orbits = continued_orbits(o.model);
   std::vector<PeriodicOrbit> stable;
   for (const PeriodicOrbit& p : orbits)
     if (p.stability == Stability::stable) stable.push_back(p);
