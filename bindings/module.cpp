@@ -1,4 +1,5 @@
 // escapade._core: the library to Python, results as numpy arrays. Long runs release the GIL.
+#include "escapade/basins/basins.hpp"
 #include "escapade/continuation/analytic.hpp"
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/mc/ensemble.hpp"
@@ -294,6 +295,61 @@ PYBIND11_MODULE(_core, m) {
       py::arg("max_step") = 0.02, py::arg("steps_per_period") = 1024,
       "The period-1 frequency response by pseudo-arclength continuation: arrays along the curve, the folds\n"
       "(jump-up, jump-down) and period doublings.");
+
+  m.def(
+      "basins",
+      [](const Duffing& model, int nx, int nv, double x_min, double x_max, double v_min, double v_max, double phase,
+         int max_periods, int steps_per_period, int threads) {
+        BasinSettings s;
+        s.nx = nx;
+        s.nv = nv;
+        s.x_min = x_min;
+        s.x_max = x_max;
+        s.v_min = v_min;
+        s.v_max = v_max;
+        s.phase = phase;
+        s.max_periods = max_periods;
+        s.steps_per_period = steps_per_period;
+        s.threads = threads;
+        validate(s);
+        BasinResult r;
+        {
+          py::gil_scoped_release release;
+          std::vector<PeriodicOrbit> stable;
+          for (const PeriodicOrbit& o : continued_orbits(model))
+            if (o.stability == Stability::stable) stable.push_back(o);
+          if (stable.empty()) throw std::invalid_argument("no stable period-1 orbit at this Omega");
+          r = compute_basins(model, stable, s);
+        }
+        py::array_t<std::uint8_t> labels({py::ssize_t(nv), py::ssize_t(nx)});
+        std::copy(r.labels.begin(), r.labels.end(), labels.mutable_data());
+        py::list attractors, legend;
+        for (const BasinAttractor& a : r.attractors) {
+          py::dict d;
+          d["name"] = a.name;
+          d["section_point"] = state_array(a.section_point);
+          d["capture_radius"] = a.capture_radius;
+          attractors.append(d);
+          legend.append(a.name);
+        }
+        legend.append("diverged");
+        legend.append("undetermined");
+        py::dict d;
+        d["labels"] = labels;
+        d["x"] = vector_array(r.x);
+        d["v"] = vector_array(r.v);
+        d["attractors"] = attractors;
+        d["legend"] = legend;
+        d["fractions"] = vector_array(r.fractions);
+        d["section_phase"] = r.section_phase;
+        d["seconds"] = r.seconds;
+        return d;
+      },
+      py::arg("model"), py::arg("nx") = 401, py::arg("nv") = 401, py::arg("x_min") = -1.5, py::arg("x_max") = 1.5,
+      py::arg("v_min") = -1.5, py::arg("v_max") = 1.5, py::arg("phase") = 0.0, py::arg("max_periods") = 3000,
+      py::arg("steps_per_period") = 128, py::arg("threads") = 0,
+      "Basins of attraction on the section at `phase`: labels[i, j] for (x[j], v[i]), one label per stable\n"
+      "orbit (see 'legend'), then diverged, then undetermined. Releases the GIL.");
 
   m.def(
       "continued_orbits",

@@ -12,6 +12,7 @@ from ._core import (  # noqa: F401
     run_ensemble,
     frequency_response,
     continued_orbits,
+    basins,
     nayfeh_curve,
     nayfeh_folds,
     harmonic_balance_curve,

@@ -33,8 +33,8 @@ struct BasinAttractor {
   State section_point;           // the orbit's point on the section at the settings' phase
   double capture_radius = 0.0;   // radius of its safe capture ball around section_point
   std::string name;              // "high"/"low" for two orbits, else "attractor0", "attractor1", ...
-  // Added: the orbit's phase-0 point and the check of its capture ball (64 sample points, 600
-  // periods at 256 RK4 steps from the section; safe when all end within 1e-3 of the orbit).
+  // The orbit's phase-0 point and the check of its capture ball (64 sample points, 600 periods
+  // at 256 RK4 steps from the section; safe when all end within 1e-3 of the orbit).
   State phase0_point;
   CaptureCheck capture_check;
 };
@@ -61,8 +61,8 @@ struct BasinResult {
 // Throws std::invalid_argument on bad settings (nx or nv < 2, an empty or inverted box, a
 // non-positive step count, period limit or bound, negative threads) and on an empty orbit list,
 // one not stable, two that coincide, or more than 250. The capture ball of each orbit starts at half the distance to
-// the nearest other orbit on the section: the other orbits given and every period-1 orbit
-// find_period_one_orbits finds (the saddles between them), and shrinks until safe. `progress`,
+// the nearest other orbit on the section: the other orbits given and every period-1 orbit on
+// the continued curve at this Omega (the saddles between them), and shrinks until safe. `progress`,
 // when given, counts decided grid points as the run goes (any thread may read it).
 BasinResult compute_basins(const Duffing& model, const std::vector<PeriodicOrbit>& stable_orbits,
                            const BasinSettings& settings, std::atomic<std::int64_t>* progress = nullptr);
