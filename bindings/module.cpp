@@ -203,6 +203,7 @@ py::dict response_dict(const FrequencyResponse& r) {
   d["folds"] = specials(r.folds);
   d["period_doublings"] = specials(r.period_doublings);
   d["f_n"] = r.settings.f_n;
+  d["complete"] = r.complete;
   return d;
 }
 

@@ -51,6 +51,9 @@ int main(int argc, char** argv) {
     for (const SpecialPoint& p : r.period_doublings)
       std::printf("period doubling at Omega = %.10f (%.4f Hz)\n", p.omega, p.omega * s.f_n);
     if (r.period_doublings.empty()) std::printf("no period doubling in the range\n");
+    if (!r.complete)
+      std::fprintf(stderr, "frequency_response: warning: the curve did not leave the Omega range within %d points; "
+                           "it may be closed or turn back and forth\n", s.max_points);
     std::printf("wrote %s and %s\n", csv_path.c_str(), json_path.c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -151,7 +151,7 @@ FrequencyResponse continue_frequency_response(const Duffing& model, const Contin
     throw std::invalid_argument("the Omega range must satisfy 0 < omega_min < omega_max");
   if (!(s.initial_step > 0.0 && s.min_step > 0.0 && s.max_step >= s.min_step))
     throw std::invalid_argument("continuation steps must be positive with min_step <= max_step");
-  FrequencyResponse r{model, s, {}, {}, {}, 0};
+  FrequencyResponse r{model, s, {}, {}, {}, 0, false};
   const PeriodMapOnCurve map(model, s.steps_per_period, r.period_map_evaluations);
 
   Duffing start_model = model;
@@ -199,7 +199,10 @@ FrequencyResponse continue_frequency_response(const Duffing& model, const Contin
     u = u_next;
     t = t_next;
     e = *next;
-    if (u[2] > s.omega_max || u[2] < s.omega_min) break;
+    if (u[2] > s.omega_max || u[2] < s.omega_min) {
+      r.complete = true;
+      break;
+    }
     r.points.push_back({u[2], orbit_from_flow(u.head<2>(), e.flow), ""});
     h = iterations <= 2 ? std::min(1.5 * h, s.max_step) : iterations >= 5 ? std::max(0.7 * h, s.min_step) : h;
   }

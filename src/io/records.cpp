@@ -97,6 +97,7 @@ nlohmann::json to_json(const FrequencyResponse& r) {
                                     {"min_step", s.min_step}, {"max_step", s.max_step}, {"steps_per_period", s.steps_per_period},
                                     {"tolerance", s.tolerance}, {"special_tolerance", s.special_tolerance}, {"f_n", s.f_n}}},
                       {"points", r.points.size()},
+                      {"complete", r.complete},
                       {"period_map_evaluations", r.period_map_evaluations},
                       {"folds", folds},
                       {"period_doublings", doublings}};

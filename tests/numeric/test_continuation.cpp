@@ -14,6 +14,7 @@ TEST_CASE("Linear oscillator: the continued amplitude is F / sqrt((1 - Omega^2)^
   const Duffing linear{0.009, 1.0, 0.0, 0.007, 0.9};
   const FrequencyResponse r = continue_frequency_response(linear, {});
   CHECK(r.folds.empty());
+  CHECK(r.complete);
   REQUIRE(r.points.size() > 20);
   CHECK(r.points.front().omega == Approx(0.75));
   CHECK(r.points.back().omega > 1.04);  // the whole range, across the resonance

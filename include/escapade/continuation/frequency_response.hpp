@@ -42,6 +42,9 @@ struct FrequencyResponse {
   std::vector<SpecialPoint> folds;       // in order along the curve
   std::vector<SpecialPoint> period_doublings;
   int period_map_evaluations = 0;
+  // False when the curve did not leave [omega_min, omega_max] within max_points (a closed curve,
+  // or one that turns back and forth): the points are then not the whole response.
+  bool complete = false;
 };
 
 // Starts from the lowest-amplitude orbit at omega_min. Throws std::runtime_error when no orbit is
