@@ -123,3 +123,38 @@ TEST_CASE("Weakly nonlinear limit: the continued folds approach the analytic one
     previous_up = up;
   }
 }
+
+TEST_CASE("A period doubling is found where a multiplier crosses -1", "[continuation]") {
+  // The double-well Duffing oscillator (alpha = -1, beta = 1) has a period doubling on its
+  // in-well period-1 branch near Omega = 0.72 at eta = 0.3, F = 0.5.
+  const Duffing well{0.3, -1.0, 1.0, 0.5, 1.0};
+  ContinuationSettings s;
+  s.omega_min = 0.5;
+  s.omega_max = 2.0;
+  s.max_step = 0.05;
+  const FrequencyResponse r = continue_frequency_response(well, s);
+  REQUIRE(r.period_doublings.size() >= 1);
+  for (const SpecialPoint& pd : r.period_doublings) {
+    INFO("period doubling at Omega = " << pd.omega);
+    CHECK(pd.name == "period-doubling");
+    const auto& mu = pd.orbit.multipliers;
+    const double to_minus_one = std::min(std::abs(mu[0] + 1.0), std::abs(mu[1] + 1.0));
+    CHECK(to_minus_one < 1e-6);
+    CHECK(pd.orbit.residual < 1e-10);
+    // The segment of the curve through the point: one end has a multiplier below -1 (a flip
+    // saddle), the other not.
+    std::size_t segment = 0;
+    double nearest = 1e300;
+    for (std::size_t i = 1; i < r.points.size(); ++i) {
+      const double a = r.points[i - 1].omega, b = r.points[i].omega;
+      if ((a - pd.omega) * (b - pd.omega) > 0) continue;
+      const double w = (pd.omega - a) / (b - a);
+      const double d = ((1 - w) * r.points[i - 1].orbit.y0 + w * r.points[i].orbit.y0 - pd.orbit.y0).norm();
+      if (d < nearest) nearest = d, segment = i;
+    }
+    REQUIRE(segment > 0);
+    CHECK(nearest < 1e-2);
+    CHECK((r.points[segment - 1].orbit.type == FloquetType::flip_saddle) !=
+          (r.points[segment].orbit.type == FloquetType::flip_saddle));
+  }
+}
