@@ -1,6 +1,7 @@
 // frequency_response: the period-1 frequency response of the forced Duffing oscillator by
 // pseudo-arclength continuation through its folds, with Floquet stability, the jump-up and
 // jump-down frequencies, and any period doubling.
+#include "escapade/continuation/analytic.hpp"
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/io/atomic_file.hpp"
 #include "escapade/io/records.hpp"
@@ -39,6 +40,14 @@ int main(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     nlohmann::json summary = to_json(r);
     summary["wall_seconds"] = seconds;
+    // The analytic approximations of the same model, beside the numerical curve.
+    if (model.alpha > 0.0 && model.beta != 0.0) {
+      const AnalyticFolds hb = harmonic_balance_folds(model, s.omega_min, s.omega_max);
+      const AnalyticFolds nayfeh = nayfeh_folds(model);
+      summary["analytic_folds"] = {
+          {"harmonic_balance", {{"Omega", hb.omega}, {"amplitude", hb.amplitude}}},
+          {"nayfeh_first_order", {{"Omega", nayfeh.omega}, {"amplitude", nayfeh.amplitude}}}};
+    }
     write_response_csv(csv.stream(), r, summary["settings"]);
     json.stream() << summary.dump(2) << "\n";
     csv.commit();
