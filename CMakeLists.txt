@@ -26,6 +26,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
 
 # --- escapade::core: header-only model, noise, steppers, orbits, detector ---------------------
 configure_file(include/escapade/version.hpp.in "${PROJECT_BINARY_DIR}/include/escapade/version.hpp" @ONLY)
@@ -54,12 +55,14 @@ add_library(escapade STATIC
   src/mc/escape_problem.cpp
   src/mc/statistics.cpp
   src/orbit/cvodes_period_map.cpp
+  src/sysid/fit.cpp
+  src/sysid/sweep_data.cpp
   src/io/atomic_file.cpp
   src/io/npy.cpp
   src/io/records.cpp)
 add_library(escapade::escapade ALIAS escapade)
 target_link_libraries(escapade PUBLIC escapade::core OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-  PRIVATE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+  PRIVATE NLopt::nlopt SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunmatrixdense_shared)
 
 # --- command line ---------------------------------------------------------------------------------
