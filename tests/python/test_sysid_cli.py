@@ -1,0 +1,50 @@
+"""sysid as a user meets it: a sweep file in, a model out that the other commands read back."""
+import json
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def nayfeh_sweep(path, beta=-0.48, F0=0.0104):
+    lines = ["# samples of Nayfeh's curve, eta = F0", "omega,amplitude,branch"]
+    for sign, branch in ((+1, "high"), (-1, "low")):
+        for A in np.linspace(0.15, 0.95, 20):
+            omega = 1 + 3 / 8 * beta * A**2 + sign * np.sqrt(F0**2 / (4 * A**2) - F0**2 / 4)
+            lines.append(f"{float(omega)!r},{float(A)!r},{branch}")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_analytic_fit_and_the_model_round_trip(tmp_path):
+    nayfeh_sweep(tmp_path / "sweep.csv")
+    r = subprocess.run([str(ROOT / "build" / "sysid"), str(tmp_path / "sweep.csv"), "--a-p", "1", "--analytic-only",
+                        "--json", str(tmp_path / "fit.json")], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    fit = json.loads((tmp_path / "fit.json").read_text())
+    assert fit["analytic"]["values"]["beta"] == pytest.approx(-0.48, rel=1e-4)
+    assert fit["analytic"]["values"]["F0"] == pytest.approx(0.0104, rel=1e-4)
+    assert fit["model"]["eta"] == fit["model"]["F"]
+    # escape_mc reads the fitted model and records it in its own output.
+    r = subprocess.run([str(ROOT / "build" / "escape_mc"), "--model", str(tmp_path / "fit.json"), "--trials", "2",
+                        "--periods", "2", "--dt", "1e-3", "--no-progress", f"--csv={tmp_path / 't.csv'}",
+                        f"--json={tmp_path / 's.json'}"], capture_output=True, text=True, timeout=120)
+    # The paper's analytic parameters put the high orbit past the barrier at Omega = 0.9: escape_mc
+    # either runs with the fitted model or refuses it for want of bistability, never ignores it.
+    if r.returncode == 0:
+        model = json.loads((tmp_path / "s.json").read_text())["settings"]["model"]
+        for key in ("eta", "beta", "F"):
+            assert model[key] == fit["model"][key]
+    else:
+        assert r.returncode == 2 and "bistability" in r.stderr
+
+
+def test_malformed_sweep_is_one_line_with_the_line_number(tmp_path):
+    (tmp_path / "bad.csv").write_text("f_hz,amplitude,branch\n18,0.5,high\n17,oops,high\n16,0.1,low\n")
+    r = subprocess.run([str(ROOT / "build" / "sysid"), str(tmp_path / "bad.csv"), "--json", str(tmp_path / "o.json")],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2
+    assert r.stderr.strip() == f"sysid: error: {tmp_path / 'bad.csv'}:3: column 'amplitude' holds 'oops', not a finite number"
+    assert not (tmp_path / "o.json").exists()
