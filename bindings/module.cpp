@@ -5,6 +5,7 @@
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/mc/statistics.hpp"
 #include "escapade/rng/normal_stream.hpp"
+#include "escapade/sysid/fit.hpp"
 #include "escapade/version.hpp"
 
 #include <pybind11/complex.h>
@@ -207,6 +208,38 @@ py::dict response_dict(const FrequencyResponse& r) {
   return d;
 }
 
+py::dict fit_dict(const FitResult& f) {
+  py::dict values, errors;
+  for (std::size_t k = 0; k < f.names.size(); ++k) {
+    values[py::str(f.names[k])] = f.values[k];
+    errors[py::str(f.names[k])] = f.std_errors[k];
+  }
+  py::dict d;
+  d["step"] = f.step;
+  d["algorithm"] = f.algorithm;
+  d["values"] = values;
+  d["std_errors"] = errors;
+  d["cost"] = f.cost;
+  d["rms"] = f.rms;
+  d["evaluations"] = f.evaluations;
+  d["stop_reason"] = f.stop_reason;
+  d["model"] = f.model;
+  return d;
+}
+
+SweepData sweep_from_arrays(py::array_t<double> omega, py::array_t<double> amplitude, py::array_t<int> sign) {
+  if (omega.size() != amplitude.size() || omega.size() != sign.size())
+    throw std::invalid_argument("omega, amplitude and sign must have the same length");
+  SweepData d;
+  for (py::ssize_t i = 0; i < omega.size(); ++i) {
+    d.omega.push_back(omega.at(i));
+    d.amplitude.push_back(amplitude.at(i));
+    d.sign.push_back(sign.at(i) > 0 ? +1 : -1);
+  }
+  d.a_p = 1.0;
+  return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -351,6 +384,44 @@ PYBIND11_MODULE(_core, m) {
       py::arg("steps_per_period") = 128, py::arg("threads") = 0,
       "Basins of attraction on the section at `phase`: labels[i, j] for (x[j], v[i]), one label per stable\n"
       "orbit (see 'legend'), then diverged, then undetermined. Releases the GIL.");
+
+  m.def(
+      "read_sweep",
+      [](const std::string& path, double f_n, double a_p) {
+        SweepReadOptions o;
+        o.f_n = f_n;
+        o.a_p = a_p;
+        const SweepData d = read_sweep_csv(path, o);
+        py::dict r;
+        r["omega"] = vector_array(d.omega);
+        r["amplitude"] = vector_array(d.amplitude);
+        r["sign"] = py::array_t<int>(d.sign.size(), d.sign.data());
+        r["a_p"] = d.a_p;
+        r["branches_from_direction"] = d.branches_from_direction;
+        return r;
+      },
+      py::arg("path"), py::arg("f_n") = 20.0, py::arg("a_p") = 0.0,
+      "A sweep CSV as arrays: omega, amplitude (divided by a_p) and the branch sign (+1 high, -1 low).");
+  m.def(
+      "fit_analytic",
+      [](py::array_t<double> omega, py::array_t<double> amplitude, py::array_t<int> sign) {
+        return fit_dict(fit_analytic(sweep_from_arrays(omega, amplitude, sign)));
+      },
+      py::arg("omega"), py::arg("amplitude"), py::arg("sign"),
+      "Step 1: the paper's analytic fit (Nayfeh's curve, eta = F0) with NLopt.");
+  m.def(
+      "fit_numerical",
+      [](py::array_t<double> omega, py::array_t<double> amplitude, py::array_t<int> sign, const Duffing& start) {
+        const SweepData d = sweep_from_arrays(omega, amplitude, sign);
+        FitResult f;
+        {
+          py::gil_scoped_release release;
+          f = fit_numerical(d, start);
+        }
+        return fit_dict(f);
+      },
+      py::arg("omega"), py::arg("amplitude"), py::arg("sign"), py::arg("start"),
+      "Step 2: (beta, F, eta) refined against the continued response with NLopt BOBYQA, from `start`.");
 
   m.def(
       "continued_orbits",

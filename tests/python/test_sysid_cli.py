@@ -48,3 +48,18 @@ def test_malformed_sweep_is_one_line_with_the_line_number(tmp_path):
     assert r.returncode == 2
     assert r.stderr.strip() == f"sysid: error: {tmp_path / 'bad.csv'}:3: column 'amplitude' holds 'oops', not a finite number"
     assert not (tmp_path / "o.json").exists()
+
+
+def test_python_fit_matches_the_command(tmp_path):
+    import escapade
+
+    nayfeh_sweep(tmp_path / "sweep.csv", beta=-0.3, F0=0.012)
+    data = escapade.read_sweep(str(tmp_path / "sweep.csv"), a_p=1.0)
+    fit = escapade.fit_analytic(data["omega"], data["amplitude"], data["sign"])
+    assert fit["values"]["beta"] == pytest.approx(-0.3, rel=1e-6)
+    assert fit["values"]["F0"] == pytest.approx(0.012, rel=1e-6)
+    r = subprocess.run([str(ROOT / "build" / "sysid"), str(tmp_path / "sweep.csv"), "--a-p", "1", "--analytic-only",
+                        "--json", str(tmp_path / "fit.json")], capture_output=True, text=True, timeout=60)
+    assert json.loads((tmp_path / "fit.json").read_text())["analytic"]["values"]["beta"] == fit["values"]["beta"]
+    with pytest.raises(ValueError, match="same length"):
+        escapade.fit_analytic(data["omega"][:3], data["amplitude"], data["sign"])
