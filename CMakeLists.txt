@@ -56,7 +56,9 @@ add_library(escapade STATIC
   src/mc/statistics.cpp
   src/orbit/cvodes_period_map.cpp
   src/sysid/fit.cpp
+  src/sysid/simulated_sweep.cpp
   src/sysid/sweep_data.cpp
+  src/sysid/trial_protocol.cpp
   src/io/atomic_file.cpp
   src/io/npy.cpp
   src/io/records.cpp)

@@ -5,12 +5,14 @@
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/rng/normal_stream.hpp"
 #include "escapade/sysid/fit.hpp"
+#include "escapade/sysid/simulated_sweep.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 using namespace escapade;
@@ -147,4 +149,24 @@ TEST_CASE("Malformed sweep files are rejected with the file, the line and the re
   rejects("# only a comment\n", "no header line");
   rejects(header + "18,0.1,high\n17,nan,high\n16,0.2,low\n", "not a finite number");
   rejects("f_hz,amplitude,direction\n18,0.1,sideways\n17,0.2,up\n16,0.2,up\n", "direction must be");
+}
+
+TEST_CASE("A simulated sweep: branches from the sweep direction are the true branches", "[sysid]") {
+  const Duffing truth;  // beta = -0.48, F = 0.007, eta = 0.009
+  SweepSettings settings;
+  settings.frequencies = 26;  // every 0.2 Hz from 20 Hz down to 15 Hz, then back up
+  const std::vector<SweepSample> samples = simulate_sweep(truth, settings);
+  // The file a laboratory would have: no branch column, only the sweep direction and order.
+  std::ostringstream csv;
+  csv << "order,direction,f_hz,amplitude\n" << std::setprecision(17);
+  for (const SweepSample& s : samples) csv << s.order << ',' << s.direction << ',' << s.f_hz << ',' << s.amplitude << '\n';
+  const SweepData d = parse(csv.str());
+  REQUIRE(d.sign.size() == samples.size());
+  int high = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    CHECK(d.sign[i] == (samples[i].branch == "high" ? +1 : -1));
+    high += d.sign[i] > 0;
+  }
+  CHECK(high > 10);                                   // both branches are represented
+  CHECK(high < int(samples.size()) - 10);
 }
