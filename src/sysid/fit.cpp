@@ -119,7 +119,7 @@ std::vector<double> numerical_residuals(const SweepData& d, const Duffing& model
   s.steps_per_period = 256;
   s.tolerance = 1e-9;
   s.max_points = 4000;
-  std::vector<double> failed(d.omega.size(), 10.0);
+  std::vector<double> failed(d.omega.size() + d.jumps.size(), 10.0);
   FrequencyResponse r;
   try {
     r = continue_frequency_response(model, s);
@@ -168,6 +168,18 @@ std::vector<double> numerical_residuals(const SweepData& d, const Duffing& model
     const auto orbit = shoot(at, (1 - t) * a.y0 + t * b.y0, {256, 12, 1e-10});
     res[i] = (orbit ? orbit->amplitude : (1 - t) * a.amplitude + t * b.amplitude) - A;
   }
+  // Each jump seen in a sweep brackets the model's fold: the end of the branch it jumped off,
+  // which the amplitudes alone constrain only from one side.
+  for (const SweepJump& j : d.jumps) {
+    const auto& branch = j.from_sign > 0 ? high : low;
+    if (branch.size() < 2) {
+      res.push_back(1.0);
+      continue;
+    }
+    const double fold = j.from_sign > 0 ? branch.front().omega : branch.back().omega;
+    const double lo = std::min(j.omega_before, j.omega_after), hi = std::max(j.omega_before, j.omega_after);
+    res.push_back(10.0 * (fold < lo ? lo - fold : fold > hi ? fold - hi : 0.0));
+  }
   return res;
 }
 
@@ -215,7 +227,7 @@ FitResult fit_numerical(const SweepData& d, const Duffing& start, int max_evalua
   f.values = {f.model.beta, f.model.F, f.model.eta};
   // Curvature by central differences of the residuals in (beta, F, eta), relative steps.
   const std::vector<double> r0 = numerical_residuals(d, f.model);
-  Eigen::MatrixXd J(d.omega.size(), 3);
+  Eigen::MatrixXd J(r0.size(), 3);
   for (int k = 0; k < 3; ++k) {
     std::vector<double> up = f.values, down = f.values;
     const double h = 1e-4 * std::max(std::fabs(f.values[k]), 1e-6);
@@ -223,7 +235,7 @@ FitResult fit_numerical(const SweepData& d, const Duffing& start, int max_evalua
     down[k] -= h;
     const auto ru = numerical_residuals(d, Duffing{up[2], start.alpha, up[0], up[1], start.Omega});
     const auto rd = numerical_residuals(d, Duffing{down[2], start.alpha, down[0], down[1], start.Omega});
-    for (std::size_t i = 0; i < d.omega.size(); ++i) J(Eigen::Index(i), k) = (ru[i] - rd[i]) / (2 * h);
+    for (std::size_t i = 0; i < r0.size(); ++i) J(Eigen::Index(i), k) = (ru[i] - rd[i]) / (2 * h);
   }
   ssr = sum_of_squares(r0);
   f.std_errors = standard_errors(J, ssr);

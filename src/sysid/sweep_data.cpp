@@ -150,6 +150,8 @@ SweepData read_sweep_csv(std::istream& in, const std::string& source, const Swee
       for (std::size_t i : index) a.push_back(rows[i].amplitude);
       const std::vector<int> sign = branches_from_sweep(a, direction);
       for (std::size_t k = 0; k < index.size(); ++k) d.sign[index[k]] = sign[k];
+      for (std::size_t k = 1; k < index.size(); ++k)
+        if (sign[k] != sign[k - 1]) d.jumps.push_back({d.omega[index[k - 1]], d.omega[index[k]], sign[k - 1]});
     }
   }
   return d;

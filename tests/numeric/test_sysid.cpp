@@ -170,3 +170,28 @@ TEST_CASE("A simulated sweep: branches from the sweep direction are the true bra
   CHECK(high > 10);                                   // both branches are represented
   CHECK(high < int(samples.size()) - 10);
 }
+
+TEST_CASE("Both steps on a simulated sweep recover the model", "[sysid][slow]") {
+  const Duffing truth;  // beta = -0.48, F = 0.007, eta = 0.009
+  SweepSettings settings;
+  settings.frequencies = 26;
+  const std::vector<SweepSample> samples = simulate_sweep(truth, settings);
+  std::ostringstream csv;
+  csv << "order,direction,f_hz,amplitude\n" << std::setprecision(17);
+  for (const SweepSample& s : samples) csv << s.order << ',' << s.direction << ',' << s.f_hz << ',' << s.amplitude << '\n';
+  SweepReadOptions options;
+  options.a_p = 1.0;  // the simulated amplitudes are already the model's x
+  const SweepData d = parse(csv.str(), options);
+  REQUIRE(d.jumps.size() == 2);
+  const FitResult analytic = fit_analytic(d);
+  const FitResult numerical = fit_numerical(d, analytic.model);
+  INFO("analytic beta " << analytic.values[0] << " F0 " << analytic.values[1] << "; numerical beta " << numerical.values[0]
+                        << " F " << numerical.values[1] << " eta " << numerical.values[2] << " rms " << numerical.rms
+                        << " (" << numerical.evaluations << " continuations)");
+  // The sweep's amplitudes agree with the continued orbits to 1e-6 (its settle time) and its jumps
+  // bracket the folds to 0.1 Hz: the parameters come back to within 2%.
+  CHECK(numerical.values[0] == Approx(truth.beta).epsilon(0.02));
+  CHECK(numerical.values[1] == Approx(truth.F).epsilon(0.02));
+  CHECK(numerical.values[2] == Approx(truth.eta).epsilon(0.02));
+  CHECK(numerical.rms < analytic.rms);
+}

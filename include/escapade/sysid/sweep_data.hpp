@@ -25,6 +25,13 @@ struct SweepReadOptions {
   int minimum_samples = 3;  // fewer than the parameters to fit is an error
 };
 
+// A branch change seen between two consecutive samples of one sweep: the model's fold must lie
+// between their frequencies.
+struct SweepJump {
+  double omega_before = 0.0, omega_after = 0.0;
+  int from_sign = +1;  // +1: off the high branch (a down sweep's jump-down), -1: off the low one
+};
+
 struct SweepData {
   std::vector<double> omega;       // nondimensional frequency
   std::vector<double> amplitude;   // A = a / a_p
@@ -33,6 +40,7 @@ struct SweepData {
   double f_n = 20.0;
   std::string source;
   bool branches_from_direction = false;
+  std::vector<SweepJump> jumps;  // known only when the branches come from the sweep direction
 };
 
 struct SweepFormatError : std::invalid_argument {
