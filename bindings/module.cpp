@@ -1,11 +1,14 @@
 // escapade._core: the library to Python, results as numpy arrays. Long runs release the GIL.
 #include "escapade/basins/basins.hpp"
+#include "escapade/io/atomic_file.hpp"
 #include "escapade/continuation/analytic.hpp"
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/mc/statistics.hpp"
 #include "escapade/rng/normal_stream.hpp"
 #include "escapade/sysid/fit.hpp"
+#include "escapade/sysid/simulated_sweep.hpp"
+#include "escapade/sysid/trial_protocol.hpp"
 #include "escapade/version.hpp"
 
 #include <pybind11/complex.h>
@@ -422,6 +425,81 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("omega"), py::arg("amplitude"), py::arg("sign"), py::arg("start"),
       "Step 2: (beta, F, eta) refined against the continued response with NLopt BOBYQA, from `start`.");
+
+  m.def(
+      "simulate_sweep",
+      [](const Duffing& model, double f_high_hz, double f_low_hz, int frequencies, double f_n, double sigma,
+         double measurement_noise, std::uint64_t seed, const std::string& csv_path) {
+        SweepSettings s;
+        s.f_high_hz = f_high_hz;
+        s.f_low_hz = f_low_hz;
+        s.frequencies = frequencies;
+        s.f_n = f_n;
+        s.sigma = sigma;
+        s.measurement_noise = measurement_noise;
+        s.seed = seed;
+        std::vector<SweepSample> samples;
+        {
+          py::gil_scoped_release release;
+          samples = simulate_sweep(model, s);
+        }
+        if (!csv_path.empty()) {
+          AtomicFile file(csv_path);
+          write_sweep_csv(file.stream(), samples, sweep_settings_json(model, s));
+          file.commit();
+        }
+        std::vector<double> f, omega, amplitude;
+        py::list direction, branch;
+        for (const SweepSample& x : samples) {
+          f.push_back(x.f_hz);
+          omega.push_back(x.omega);
+          amplitude.push_back(x.amplitude);
+          direction.append(x.direction);
+          branch.append(x.branch);
+        }
+        py::dict d;
+        d["f_hz"] = vector_array(f);
+        d["omega"] = vector_array(omega);
+        d["amplitude"] = vector_array(amplitude);
+        d["direction"] = direction;
+        d["branch"] = branch;
+        return d;
+      },
+      py::arg("model"), py::arg("f_high_hz") = 20.0, py::arg("f_low_hz") = 15.0, py::arg("frequencies") = 51,
+      py::arg("f_n") = 20.0, py::arg("sigma") = 0.0, py::arg("measurement_noise") = 0.0, py::arg("seed") = 1,
+      py::arg("csv_path") = "",
+      "A quasi-static sweep down then up (the experiment's protocol); with csv_path, also written in sysid's\n"
+      "input format.");
+  m.def(
+      "trial_protocol",
+      [](const Duffing& model, double sigma, std::uint64_t seed, std::uint32_t trial, double dt) {
+        ProtocolSettings s;
+        s.sigma = sigma;
+        s.seed = seed;
+        s.trial = trial;
+        s.dt = dt;
+        ProtocolRun r;
+        {
+          py::gil_scoped_release release;
+          r = simulate_trial_protocol(model, s);
+        }
+        py::dict d;
+        d["t_s"] = vector_array(r.t_s);
+        d["x"] = vector_array(r.x);
+        d["f_hz"] = vector_array(r.f_hz);
+        d["sigma"] = vector_array(r.sigma);
+        d["envelope_t_s"] = vector_array(r.envelope_t_s);
+        d["envelope"] = vector_array(r.envelope);
+        d["escape_time_s"] = r.escape_time_s;
+        d["escape_periods_after_noise"] = r.escape_periods_after_noise;
+        d["high_amplitude"] = r.high_amplitude;
+        d["low_amplitude"] = r.low_amplitude;
+        d["threshold"] = r.threshold;
+        return d;
+      },
+      py::arg("model"), py::arg("sigma") = 0.0045, py::arg("seed") = 1, py::arg("trial") = 0, py::arg("dt") = 1e-3,
+      "The experiment's trial: ramp 20 -> 18 Hz over 40 s, hold, noise on at 70 s, end at 225 s (seconds via\n"
+      "f_n = 20 Hz); the time series and the escape seen from the amplitude envelope.");
 
   m.def(
       "continued_orbits",

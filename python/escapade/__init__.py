@@ -16,6 +16,8 @@ from ._core import (  # noqa: F401
     read_sweep,
     fit_analytic,
     fit_numerical,
+    simulate_sweep,
+    trial_protocol,
     nayfeh_curve,
     nayfeh_folds,
     harmonic_balance_curve,

@@ -63,3 +63,38 @@ def test_python_fit_matches_the_command(tmp_path):
     assert json.loads((tmp_path / "fit.json").read_text())["analytic"]["values"]["beta"] == fit["values"]["beta"]
     with pytest.raises(ValueError, match="same length"):
         escapade.fit_analytic(data["omega"][:3], data["amplitude"], data["sign"])
+
+
+def test_simulated_sweep_through_the_command_gives_back_the_model(tmp_path):
+    """The whole loop a laboratory would run: a simulated sweep in sysid's format, sysid on it."""
+    import escapade
+
+    sweep = escapade.simulate_sweep(escapade.Duffing(), frequencies=26, csv_path=str(tmp_path / "sweep.csv"))
+    assert set(sweep["direction"]) == {"down", "up"}
+    # Without the branch column the command assigns branches from the sweep direction.
+    lines = (tmp_path / "sweep.csv").read_text().splitlines()
+    rows = [l for l in lines if not l.startswith("#")]
+    header = rows[0].split(",")
+    keep = [header.index(c) for c in ("order", "direction", "f_hz", "amplitude")]
+    (tmp_path / "lab.csv").write_text("\n".join(",".join(r.split(",")[k] for k in keep) for r in rows) + "\n")
+    r = subprocess.run([str(ROOT / "build" / "sysid"), str(tmp_path / "lab.csv"), "--a-p", "1",
+                        "--json", str(tmp_path / "fit.json")], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    model = json.loads((tmp_path / "fit.json").read_text())["model"]
+    assert model["beta"] == pytest.approx(-0.48, rel=0.02)
+    assert model["F"] == pytest.approx(0.007, rel=0.02)
+    assert model["eta"] == pytest.approx(0.009, rel=0.02)
+
+
+def test_trial_protocol_escapes_after_the_noise_is_switched_on():
+    import escapade
+
+    run = escapade.trial_protocol(escapade.Duffing(), sigma=0.0045, trial=2)
+    assert 70.0 < run["escape_time_s"] < 225.0
+    t, envelope = np.array(run["envelope_t_s"]), np.array(run["envelope"])
+    # Noise-free until 70 s: on the high attractor at 18 Hz by then.
+    assert envelope[t < 70.0][-1] == pytest.approx(run["high_amplitude"], rel=1e-3)
+    # After the escape the response stays near the low attractor: the noise adds to the envelope,
+    # but it stays far below the midpoint between the two attractors.
+    assert np.max(envelope[t > run["escape_time_s"] + 5]) < 0.5 * run["threshold"]
+    assert run["f_hz"][0] == pytest.approx(20.0) and run["f_hz"][-1] == pytest.approx(18.0)
