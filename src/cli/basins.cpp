@@ -11,6 +11,7 @@
 #include "escapade/orbit/attractors.hpp"
 #include "escapade/version.hpp"
 #include "model_options.hpp"
+#include "progress.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -49,7 +50,7 @@ class ProgressLine {
   ~ProgressLine() {
     stop_ = true;
     if (thread_.joinable()) thread_.join();
-    if (show_) std::fprintf(stderr, "\r%80s\r", "");
+    if (show_) cli::clear_progress();
   }
 
  private:
@@ -58,12 +59,8 @@ class ProgressLine {
     for (int tick = 1; !stop_; ++tick) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       if (tick % 5 != 0) continue;
-      const double f = double(done_.load()) / double(total_);
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const int bar = int(30 * f);
-      std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  %6.0f s elapsed, ~%.0f s left ", bar,
-                   "##############################", 30 - bar, "", 100 * f, s, f > 0 ? s * (1 - f) / f : 0.0);
-      std::fflush(stderr);
+      cli::draw_progress(double(done_.load()) / double(total_),
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
   }
   const std::atomic<std::int64_t>& done_;

@@ -7,6 +7,7 @@
 #include "escapade/mc/statistics.hpp"
 #include "escapade/version.hpp"
 #include "model_options.hpp"
+#include "progress.hpp"
 
 #include <CLI/CLI.hpp>
 #include <unistd.h>
@@ -61,7 +62,7 @@ class Watcher {
   ~Watcher() {
     stop_ = true;
     thread_.join();
-    if (show_) std::fprintf(stderr, "\r%80s\r", "");
+    if (show_) cli::clear_progress();
   }
 
  private:
@@ -72,11 +73,7 @@ class Watcher {
       if (interrupted) p_.cancel = true;
       if (!show_ || tick % 5 != 0) continue;
       const double f = p_.total > 0 ? double(p_.done.load()) / double(p_.total) : 0.0;
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const int bar = int(30 * f);
-      std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  %6.0f s elapsed, ~%.0f s left ", bar,
-                   "##############################", 30 - bar, "", 100 * f, s, f > 0 ? s * (1 - f) / f : 0.0);
-      std::fflush(stderr);
+      cli::draw_progress(std::min(f, 1.0), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
   }
   EnsembleProgress& p_;

@@ -219,13 +219,9 @@ std::vector<PeriodicOrbit> orbits_at(const FrequencyResponse& r, double omega, c
     if ((a.omega - omega) * (b.omega - omega) > 0.0 || a.omega == b.omega) continue;
     const double w = (omega - a.omega) / (b.omega - a.omega);
     const auto orbit = shoot(at, (1 - w) * a.orbit.y0 + w * b.orbit.y0, options);
-    if (!orbit) continue;
-    const bool known = std::any_of(orbits.begin(), orbits.end(),
-                                   [&](const PeriodicOrbit& o) { return (o.y0 - orbit->y0).norm() < 1e-7; });
-    if (!known) orbits.push_back(*orbit);
+    if (orbit) add_distinct(orbits, *orbit);
   }
-  std::sort(orbits.begin(), orbits.end(),
-            [](const PeriodicOrbit& a, const PeriodicOrbit& b) { return a.amplitude < b.amplitude; });
+  sort_by_amplitude(orbits);
   return orbits;
 }
 

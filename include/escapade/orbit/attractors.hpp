@@ -42,6 +42,18 @@ inline std::vector<double> harmonic_balance_amplitudes(const Duffing& m) {
   return amplitudes;
 }
 
+// Adds an orbit unless it is already among them (section points within 1e-7).
+inline void add_distinct(std::vector<PeriodicOrbit>& orbits, const PeriodicOrbit& orbit) {
+  const bool known = std::any_of(orbits.begin(), orbits.end(),
+                                 [&](const PeriodicOrbit& o) { return (o.y0 - orbit.y0).norm() < 1e-7; });
+  if (!known) orbits.push_back(orbit);
+}
+
+inline void sort_by_amplitude(std::vector<PeriodicOrbit>& orbits) {
+  std::sort(orbits.begin(), orbits.end(),
+            [](const PeriodicOrbit& a, const PeriodicOrbit& b) { return a.amplitude < b.amplitude; });
+}
+
 // All distinct period-1 orbits Newton reaches from harmonic-balance guesses: the roots of the
 // cubic, then a scan of amplitudes up to the barrier (harmonic balance misplaces the strongly
 // nonlinear high branch, and may miss a branch near a fold). Sorted by amplitude.
@@ -58,13 +70,9 @@ inline std::vector<PeriodicOrbit> find_period_one_orbits(const Duffing& m, const
   std::vector<PeriodicOrbit> orbits;
   for (const State& g : guesses) {
     const auto orbit = shoot(m, g, opt);
-    if (!orbit || (softening && !(orbit->max_abs_x < top))) continue;
-    const bool known = std::any_of(orbits.begin(), orbits.end(),
-                                   [&](const PeriodicOrbit& o) { return (o.y0 - orbit->y0).norm() < 1e-7; });
-    if (!known) orbits.push_back(*orbit);
+    if (orbit && (!softening || orbit->max_abs_x < top)) add_distinct(orbits, *orbit);
   }
-  std::sort(orbits.begin(), orbits.end(),
-            [](const PeriodicOrbit& a, const PeriodicOrbit& b) { return a.amplitude < b.amplitude; });
+  sort_by_amplitude(orbits);
   return orbits;
 }
 
