@@ -245,6 +245,8 @@ SweepData sweep_from_arrays(py::array_t<double> omega, py::array_t<double> ampli
 
 }  // namespace
 
+void bind_quasipotential(py::module_& m);
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "escapade: noise-induced transitions in periodically forced nonlinear oscillators";
   m.attr("__version__") = version;
@@ -542,4 +544,6 @@ PYBIND11_MODULE(_core, m) {
       py::arg("seed"), py::arg("trial"), py::arg("steps_per_period"), py::arg("first_step"), py::arg("count"),
       "The standard normals that trial `trial` uses at its steps first_step .. first_step+count-1, on a grid\n"
       "of steps_per_period steps per forcing period (the noise is counted by period and step within it).");
+
+  bind_quasipotential(m);
 }
