@@ -55,6 +55,10 @@ add_library(escapade STATIC
   src/mc/escape_problem.cpp
   src/mc/statistics.cpp
   src/orbit/cvodes_period_map.cpp
+  src/quasipotential/action_plot.cpp
+  src/quasipotential/duffing.cpp
+  src/quasipotential/minimum_action.cpp
+  src/quasipotential/orbit_frame.cpp
   src/sysid/fit.cpp
   src/sysid/simulated_sweep.cpp
   src/sysid/sweep_data.cpp

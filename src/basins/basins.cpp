@@ -149,30 +149,34 @@ bool finite(double a) { return std::isfinite(a); }
 
 }  // namespace
 
-CaptureCheck check_capture_lanes(const Duffing& model, const CaptureBall& ball, double phase, int periods,
-                                 double tolerance, int steps_per_period) {
+CaptureCheck check_points_lanes(const Duffing& model, const std::vector<State>& points, const State& center,
+                                double phase, int periods, double tolerance, int steps_per_period) {
   CaptureCheck check;
   check.periods = periods;
-  const std::vector<State> points = capture_samples(ball);
   check.samples = int(points.size());
   const PeriodStepper stepper(model, section_angle(phase), steps_per_period);
   for (std::size_t first = 0; first < points.size(); first += lanes) {
     alignas(64) double x[lanes], v[lanes];
     const std::size_t count = std::min<std::size_t>(lanes, points.size() - first);
     for (std::size_t l = 0; l < std::size_t(lanes); ++l) {
-      const State& p = l < count ? points[first + l] : ball.center;  // padding: never read back
+      const State& p = l < count ? points[first + l] : center;  // padding: never read back
       x[l] = p[0];
       v[l] = p[1];
     }
     for (int k = 0; k < periods; ++k) stepper.period<lanes>(x, v);
     for (std::size_t l = 0; l < count; ++l) {
-      const double d = (State(x[l], v[l]) - ball.center).norm();
+      const double d = (State(x[l], v[l]) - center).norm();
       check.worst_distance =
           std::isfinite(d) ? std::max(check.worst_distance, d) : std::numeric_limits<double>::infinity();
     }
   }
   check.safe = check.worst_distance < tolerance;
   return check;
+}
+
+CaptureCheck check_capture_lanes(const Duffing& model, const CaptureBall& ball, double phase, int periods,
+                                 double tolerance, int steps_per_period) {
+  return check_points_lanes(model, capture_samples(ball), ball.center, phase, periods, tolerance, steps_per_period);
 }
 
 CaptureBall safe_capture_ball_lanes(const Duffing& model, const State& center, const std::vector<State>& others,

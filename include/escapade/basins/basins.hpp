@@ -82,6 +82,9 @@ State orbit_point_at(const Duffing& model, const State& phase0_point, double t, 
 // equal up to rounding.
 CaptureCheck check_capture_lanes(const Duffing& model, const CaptureBall& ball, double phase, int periods = 600,
                                  double tolerance = 1e-3, int steps_per_period = 256);
+// The same check for any sample points: all must end within `tolerance` of `center`.
+CaptureCheck check_points_lanes(const Duffing& model, const std::vector<State>& points, const State& center,
+                                double phase, int periods = 600, double tolerance = 1e-3, int steps_per_period = 256);
 CaptureBall safe_capture_ball_lanes(const Duffing& model, const State& center, const std::vector<State>& others,
                                     double phase, CaptureCheck* check_out = nullptr);
 

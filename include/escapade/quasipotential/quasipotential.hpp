@@ -1,0 +1,184 @@
+#pragma once
+// The quasipotential barrier between periodic attractors of a periodically forced system, two
+// independent ways.
+//
+// Convention (the paper's, and every tool here): noise in the velocity only,
+//   dx = v dt,  dv = f(t, x, v) dt + sigma dW;
+// a path's action is S = 1/2 int u^2 dt with u = v' - f(t, x, v) (the control standing in for
+// sigma xi); the escape rate behaves as C exp(-U / sigma^2), where the barrier U is the least
+// action from the start attractor's periodic orbit to the saddle periodic orbit on the basin
+// boundary. (An "activation energy" with D = sigma^2 / 2 is U / 2.)
+//
+// Method 1, the action plot: characteristics of H = p . f + 1/2 p^T Q p (Q the noise's diagonal
+// covariance per unit time, diag(0, 1) for velocity noise), launched from the linearised unstable
+// manifold of the start orbit, p = Sigma(t)^-1 dX on the level 1/2 dX^T Sigma^-1 dX = launch_level,
+// with Sigma the periodic solution of Sigma' = A Sigma + Sigma A^T + Q along the orbit; the action
+// at the first crossing of the start basin's boundary, minimised over launch angle and phase.
+// Method 2, direct minimisation: the action written in x alone, S = 1/2 int (x'' - a(t, x, x'))^2 dt,
+// on a grid over a finite horizon of whole forcing periods from the start orbit to the saddle
+// orbit (both ends pinned in x and x'), the start phase free; the horizon grows until the action
+// stops falling.
+#include "escapade/model/duffing.hpp"
+#include "escapade/orbit/shooting.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace escapade {
+
+// ---- the systems the methods accept -------------------------------------------------------------
+
+// X' = f(t, X) + noise with diagonal covariance `noise` per unit time, f of period `period` in t.
+struct NoisySystem {
+  double period = 2.0 * pi;
+  std::function<State(double, const State&)> drift;
+  std::function<Matrix2(double, const State&)> jacobian;
+  State noise{0.0, 1.0};
+};
+
+// The acceleration of a second-order oscillator x'' = a(t, x, x') + noise, with the derivatives the
+// exact gradient and Hessian of the x-only action need. a must be linear in x' (a_xv = a_vv = 0).
+struct Acceleration {
+  double a = 0.0, a_x = 0.0, a_v = 0.0, a_xx = 0.0;
+};
+struct Oscillator {
+  double period = 2.0 * pi;
+  std::function<Acceleration(double, double, double)> acceleration;  // (t, x, v)
+};
+
+NoisySystem noisy_system(const Duffing& model);
+Oscillator oscillator(const Duffing& model);
+
+// Whether (t, X) still lies in the start attractor's basin (the noise-free flow from it returns to
+// the start attractor).
+using StartBasin = std::function<bool(double, const State&)>;
+
+// A path in time: state and control u = v' - f (for a system with noise in both components, u is
+// the control of the velocity component).
+struct EscapePath {
+  std::vector<double> t, x, v, u, action;  // action: accumulated from the start orbit
+  double crossing_time = 0.0;              // when the path crossed the basin boundary
+  State crossing_point = State::Zero();
+};
+
+// ---- the linearisation at the start orbit -------------------------------------------------------
+
+// The periodic solution of Sigma' = A Sigma + Sigma A^T + Q along the orbit through `phase0_point`
+// at t = 0, at time t in [0, period): the orbit's point there and Sigma. Sigma(0) solves the
+// discrete equation Sigma(0) = M Sigma(0) M^T + W, W the covariance one period accumulates from 0.
+struct OrbitFrame {
+  double t = 0.0;
+  State point = State::Zero();
+  Matrix2 sigma = Matrix2::Zero();
+};
+OrbitFrame orbit_frame(const NoisySystem& system, const State& phase0_point, double t, int steps_per_period = 1024);
+
+// ---- method 1: the action plot ------------------------------------------------------------------
+
+struct ActionPlotSettings {
+  int steps_per_period = 128;  // RK4 steps of the characteristics per forcing period
+  double launch_level = 1e-8;  // quadratic quasipotential of the launch points
+  int angles = 16, phases = 4; // the coarse scan over launch angle and launch phase
+  int refine_seeds = 2;        // best scan points refined locally (NLopt Sbplx)
+  int refine_evaluations = 120;  // launches per refinement
+  int max_periods = 4000;      // a path not across the boundary by then does not count
+  int bisections = 20;         // of the crossing time within the period where the path leaves (to T / 2^20)
+};
+
+struct ActionPlotResult {
+  double barrier = 0.0;        // U: the least action at the first boundary crossing
+  double launch_angle = 0.0;   // radians on the launch ellipse, dX = sqrt(2 level) L (cos, sin), Sigma = L L^T
+  double launch_phase = 0.0;   // Omega t at launch, in [0, 2 pi)
+  double scan_barrier = 0.0;   // best value of the coarse scan
+  EscapePath path;             // the best path, from the launch point to the crossing
+  int evaluations = 0;         // launches integrated
+  double seconds = 0.0;
+};
+
+// The action of one launch: launch_level plus the action accumulated until the path first leaves
+// the start basin, checked every period from launch and bisected in time; +inf if it never does
+// within max_periods. With `path`, the path is recorded.
+double launch_action(const NoisySystem& system, const State& phase0_point, const StartBasin& in_start_basin,
+                     double launch_angle, double launch_phase, const ActionPlotSettings& settings,
+                     EscapePath* path = nullptr);
+
+ActionPlotResult action_plot(const NoisySystem& system, const State& phase0_point, const StartBasin& in_start_basin,
+                             const ActionPlotSettings& settings = {});
+
+// ---- method 2: direct minimisation in x alone ---------------------------------------------------
+
+struct MinimumActionSettings {
+  int coarse_steps_per_period = 64;  // grid points per forcing period while the horizon grows
+  int steps_per_period = 256;     // the finest grid (a multiple of 2 x coarse): central differences, O(h^2),
+                                  // extrapolated with the grid of half as many points
+  int initial_periods = 40;       // the first horizon
+  int max_periods = 1280;         // the longest horizon tried
+  double horizon_tolerance = 5e-5;  // stop when doubling the horizon lowers S by less, relatively
+};
+
+struct MinimumActionResult {
+  double barrier = 0.0;           // Richardson's extrapolation of the two finest grids' actions
+  double action_fine = 0.0, action_half_step = 0.0;  // on steps_per_period and half as many points
+  double start_phase = 0.0;       // Omega t at the start of the path, in [0, 2 pi)
+  int horizon_periods = 0;
+  std::vector<int> horizons;      // every horizon tried, in periods
+  std::vector<double> actions;    // the least action on each
+  EscapePath path;                // x, v = x', u and accumulated action on the grid
+  int newton_iterations = 0;      // over all horizons and phases
+  int phase_evaluations = 0;      // start phases tried on the first horizon (eight, then NLopt Bobyqa)
+  bool converged = false;         // the horizon criterion was met before max_periods
+  double seconds = 0.0;
+};
+
+// From the start orbit to the end (saddle) orbit, both given by their points at t = 0.
+MinimumActionResult minimum_action(const Oscillator& oscillator, const State& start_phase0_point,
+                                   const State& end_phase0_point, const MinimumActionSettings& settings = {});
+
+// ---- the paper's model --------------------------------------------------------------------------
+
+enum class Direction { high_to_low, low_to_high };
+const char* to_string(Direction d);
+
+struct QuasipotentialSettings {
+  ActionPlotSettings action_plot;
+  MinimumActionSettings minimum_action;
+  bool shooting = true;           // run method 1
+  bool direct = true;             // run method 2
+};
+
+struct Quasipotential {
+  Duffing model;
+  Direction direction = Direction::high_to_low;
+  PeriodicOrbit start, destination, saddle;
+  bool has_shooting = false, has_direct = false;
+  ActionPlotResult shooting;
+  MinimumActionResult direct;
+  // The barrier: method 1's when it ran, else method 2's.
+  double barrier() const { return has_shooting ? shooting.barrier : direct.barrier; }
+};
+
+// The start attractor's basin test for the model at its Omega: the flow (RK4, 128 steps per period)
+// to the next phase-0 section, then period by period until the section point falls into the start
+// attractor's safe capture ellipse (a level set of its quadratic quasipotential) or the
+// destination's safe capture ball, runs past |x| = 10, or comes within 1e-3 of the saddle, where
+// the side of its stable manifold decides (undecided after 3000 periods counts as in).
+StartBasin start_basin(const Duffing& model, const PeriodicOrbit& start, const PeriodicOrbit& destination,
+                       const PeriodicOrbit& saddle);
+
+// Throws std::invalid_argument unless the model is bistable at its Omega.
+Quasipotential quasipotential(const Duffing& model, Direction direction, const QuasipotentialSettings& settings = {});
+
+// Both barriers at `count` frequencies evenly inside the bistable range (the continuation's folds,
+// ends excluded), with the chosen method (shooting unless only direct is set). `progress` is
+// called after each frequency with (done, count).
+struct QuasipotentialCurve {
+  std::vector<double> omega, high_to_low, low_to_high;
+  double jump_down = 0.0, jump_up = 0.0;  // the folds
+  std::string method;
+  double seconds = 0.0;
+};
+QuasipotentialCurve quasipotential_curve(const Duffing& model, int count, const QuasipotentialSettings& settings = {},
+                                         const std::function<void(int, int)>& progress = {});
+
+}  // namespace escapade

@@ -1,0 +1,180 @@
+// Method 1, the action plot: characteristics launched from the linearised unstable manifold of the
+// start orbit, stopped where they first leave the start basin; the least action found there is U.
+#include "escapade/quasipotential/quasipotential.hpp"
+
+#include <Eigen/Cholesky>
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace escapade {
+
+namespace {
+
+// A point of a characteristic: state, momentum, action accumulated since launch.
+struct Point {
+  State y, p;
+  double action = 0.0;
+};
+
+// x' = f + Q p, p' = -A^T p, S' = 1/2 p^T Q p: Hamilton's equations of H = p . f + 1/2 p^T Q p.
+Point rates(const NoisySystem& s, double t, const Point& z) {
+  const State qp = s.noise.cwiseProduct(z.p);
+  return Point{s.drift(t, z.y) + qp, -s.jacobian(t, z.y).transpose() * z.p, 0.5 * z.p.dot(qp)};
+}
+
+Point rk4(const NoisySystem& s, double t, const Point& z, double h) {
+  auto plus = [](const Point& a, double c, const Point& b) {
+    return Point{a.y + c * b.y, a.p + c * b.p, a.action + c * b.action};
+  };
+  const Point k1 = rates(s, t, z);
+  const Point k2 = rates(s, t + 0.5 * h, plus(z, 0.5 * h, k1));
+  const Point k3 = rates(s, t + 0.5 * h, plus(z, 0.5 * h, k2));
+  const Point k4 = rates(s, t + h, plus(z, h, k3));
+  return Point{z.y + (h / 6.0) * (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y),
+               z.p + (h / 6.0) * (k1.p + 2.0 * k2.p + 2.0 * k3.p + k4.p),
+               z.action + (h / 6.0) * (k1.action + 2.0 * k2.action + 2.0 * k3.action + k4.action)};
+}
+
+// Integrates over `duration` in steps no longer than h_max; records every step into `path`.
+Point advance(const NoisySystem& s, double t, Point z, double duration, double h_max, EscapePath* path) {
+  const int n = std::max(1, int(std::ceil(duration / h_max - 1e-9)));
+  const double h = duration / n;
+  for (int k = 0; k < n; ++k) {
+    z = rk4(s, t + h * k, z, h);
+    if (path) {
+      path->t.push_back(t + h * (k + 1));
+      path->x.push_back(z.y[0]);
+      path->v.push_back(z.y[1]);
+      path->u.push_back(s.noise[1] * z.p[1]);
+      path->action.push_back(z.action);
+    }
+  }
+  return z;
+}
+
+double wrap(double angle) {
+  double a = std::fmod(angle, 2.0 * pi);
+  if (a < 0.0) a += 2.0 * pi;
+  return a >= 2.0 * pi ? 0.0 : a;
+}
+
+}  // namespace
+
+double launch_action(const NoisySystem& s, const State& phase0_point, const StartBasin& in_start_basin,
+                     double launch_angle, double launch_phase, const ActionPlotSettings& settings,
+                     EscapePath* path) {
+  const double t0 = wrap(launch_phase) / (2.0 * pi) * s.period, h_max = s.period / settings.steps_per_period;
+  const OrbitFrame frame = orbit_frame(s, phase0_point, t0);
+  const Matrix2 l = frame.sigma.llt().matrixL();
+  const State dx = std::sqrt(2.0 * settings.launch_level) * (l * State(std::cos(launch_angle), std::sin(launch_angle)));
+  Point z{frame.point + dx, frame.sigma.llt().solve(dx), settings.launch_level};
+  if (path) {
+    *path = EscapePath{};
+    path->t.push_back(t0);
+    path->x.push_back(z.y[0]);
+    path->v.push_back(z.y[1]);
+    path->u.push_back(s.noise[1] * z.p[1]);
+    path->action.push_back(z.action);
+  }
+  double t = t0;
+  for (int k = 0; k < settings.max_periods; ++k) {
+    const Point next = advance(s, t, z, s.period, h_max, nullptr);
+    if (!std::isfinite(next.action)) return std::numeric_limits<double>::infinity();
+    if (in_start_basin(t + s.period, next.y)) {
+      if (path) advance(s, t, z, s.period, h_max, path);
+      z = next;
+      t += s.period;
+      continue;
+    }
+    // Out within this period: bisect the crossing time on the fraction of the period.
+    double lo = 0.0, hi = 1.0;
+    Point out = next;
+    for (int b = 0; b < settings.bisections; ++b) {
+      const double mid = 0.5 * (lo + hi);
+      const Point m = advance(s, t, z, mid * s.period, h_max, nullptr);
+      if (in_start_basin(t + mid * s.period, m.y)) {
+        lo = mid;
+      } else {
+        hi = mid;
+        out = m;
+      }
+    }
+    if (path) {
+      advance(s, t, z, hi * s.period, h_max, path);
+      path->crossing_time = t + hi * s.period;
+      path->crossing_point = out.y;
+    }
+    return out.action;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+ActionPlotResult action_plot(const NoisySystem& s, const State& phase0_point, const StartBasin& in_start_basin,
+                             const ActionPlotSettings& settings) {
+  if (settings.steps_per_period < 4 || settings.angles < 1 || settings.phases < 1 || settings.max_periods < 1 ||
+      !(settings.launch_level > 0.0) || settings.refine_seeds < 0 || settings.refine_evaluations < 1 || settings.bisections < 0)
+    throw std::invalid_argument("action plot settings: steps_per_period >= 4, angles, phases, max_periods >= 1, "
+                                "launch_level > 0, refine_evaluations >= 1, refine_seeds and bisections >= 0");
+  const auto started = std::chrono::steady_clock::now();
+  ActionPlotResult r;
+  auto action = [&](double angle, double phase) {
+    ++r.evaluations;
+    return launch_action(s, phase0_point, in_start_basin, angle, phase, settings);
+  };
+  // The coarse scan: the objective jumps where the number of windings before the crossing changes,
+  // so a local method alone would stop at the first step it meets.
+  std::vector<std::pair<double, std::pair<double, double>>> scan;
+  for (int j = 0; j < settings.phases; ++j)
+    for (int i = 0; i < settings.angles; ++i) {
+      const double angle = 2.0 * pi * i / settings.angles, phase = 2.0 * pi * j / settings.phases;
+      scan.push_back({action(angle, phase), {angle, phase}});
+    }
+  std::sort(scan.begin(), scan.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (!std::isfinite(scan.front().first))
+    throw std::runtime_error("no launch left the start basin within " + std::to_string(settings.max_periods) +
+                             " periods");
+  r.scan_barrier = scan.front().first;
+  double best = scan.front().first;
+  std::vector<double> best_x = {scan.front().second.first, scan.front().second.second};
+  const double step_angle = pi / settings.angles, step_phase = pi / settings.phases;
+  for (int seed = 0; seed < std::min<int>(settings.refine_seeds, int(scan.size())); ++seed) {
+    if (!std::isfinite(scan[std::size_t(seed)].first)) break;
+    std::vector<double> x = {scan[std::size_t(seed)].second.first, scan[std::size_t(seed)].second.second};
+    nlopt::opt opt(nlopt::LN_SBPLX, 2);
+    opt.set_min_objective(
+        [](const std::vector<double>& v, std::vector<double>&, void* data) {
+          auto& f = *static_cast<decltype(action)*>(data);
+          return f(v[0], v[1]);
+        },
+        &action);
+    opt.set_initial_step(std::vector<double>{0.5 * step_angle, 0.5 * step_phase});
+    opt.set_xtol_abs(1e-9);
+    opt.set_ftol_rel(1e-12);
+    opt.set_maxeval(settings.refine_evaluations);
+    double value = scan[std::size_t(seed)].first;
+    try {
+      opt.optimize(x, value);
+    } catch (const nlopt::roundoff_limited&) {
+      // The objective's steps stop the simplex before its tolerances: its best point stands.
+      value = opt.last_optimum_value();
+    }
+    if (value < best) {
+      best = value;
+      best_x = x;
+    }
+  }
+  r.barrier = best;
+  r.launch_angle = wrap(best_x[0]);
+  r.launch_phase = wrap(best_x[1]);
+  launch_action(s, phase0_point, in_start_basin, r.launch_angle, r.launch_phase, settings, &r.path);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return r;
+}
+
+}  // namespace escapade

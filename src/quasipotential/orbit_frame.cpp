@@ -1,0 +1,97 @@
+// The systems the minimum-action methods accept, built from the paper's model, and the periodic
+// Lyapunov solution along the start orbit that launches method 1.
+#include "escapade/quasipotential/quasipotential.hpp"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace escapade {
+
+NoisySystem noisy_system(const Duffing& model) {
+  NoisySystem s;
+  s.period = model.period();
+  s.drift = [model](double t, const State& y) { return model.drift(t, y); };
+  s.jacobian = [model](double t, const State& y) { return model.jacobian(t, y); };
+  s.noise = State(0.0, 1.0);
+  return s;
+}
+
+Oscillator oscillator(const Duffing& model) {
+  Oscillator o;
+  o.period = model.period();
+  o.acceleration = [model](double t, double x, double v) {
+    Acceleration a;
+    a.a = model.acceleration(x, v, model.forcing(t));
+    a.a_x = -model.alpha - 3.0 * model.beta * x * x;
+    a.a_v = -model.eta;
+    a.a_xx = -6.0 * model.beta * x;
+    return a;
+  };
+  return o;
+}
+
+namespace {
+
+struct Frame {
+  State y;
+  Matrix2 phi, sigma;
+};
+
+// RK4 of the orbit with Phi' = A Phi and Sigma' = A Sigma + Sigma A^T + Q over [t0, t0 + n h].
+Frame integrate_frame(const NoisySystem& s, Frame f, double t0, double h, int n) {
+  const Matrix2 q = s.noise.asDiagonal();
+  auto rates = [&](double t, const Frame& g) {
+    const Matrix2 a = s.jacobian(t, g.y);
+    return Frame{s.drift(t, g.y), a * g.phi, a * g.sigma + g.sigma * a.transpose() + q};
+  };
+  auto plus = [](const Frame& a, double c, const Frame& b) {
+    return Frame{a.y + c * b.y, a.phi + c * b.phi, a.sigma + c * b.sigma};
+  };
+  for (int k = 0; k < n; ++k) {
+    const double t = t0 + h * k;
+    const Frame k1 = rates(t, f);
+    const Frame k2 = rates(t + 0.5 * h, plus(f, 0.5 * h, k1));
+    const Frame k3 = rates(t + 0.5 * h, plus(f, 0.5 * h, k2));
+    const Frame k4 = rates(t + h, plus(f, h, k3));
+    f.y += (h / 6.0) * (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y);
+    f.phi += (h / 6.0) * (k1.phi + 2.0 * k2.phi + 2.0 * k3.phi + k4.phi);
+    f.sigma += (h / 6.0) * (k1.sigma + 2.0 * k2.sigma + 2.0 * k3.sigma + k4.sigma);
+  }
+  return f;
+}
+
+}  // namespace
+
+OrbitFrame orbit_frame(const NoisySystem& s, const State& phase0_point, double t, int steps_per_period) {
+  if (!(t >= 0.0 && t < s.period)) throw std::invalid_argument("orbit_frame needs 0 <= t < period");
+  if (steps_per_period < 1) throw std::invalid_argument("steps_per_period must be positive");
+  const double h = s.period / steps_per_period;
+  const Frame one = integrate_frame(s, Frame{phase0_point, Matrix2::Identity(), Matrix2::Zero()}, 0.0, h,
+                                    steps_per_period);
+  // Sigma0 = M Sigma0 M^T + W as (I - M (x) M) vec(Sigma0) = vec(W); the start orbit is stable,
+  // so no product of two multipliers is 1 and the system is regular.
+  const Matrix2& m = one.phi;
+  Eigen::Matrix4d k;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) k(2 * i + j, 2 * a + b) = double(i == a && j == b) - m(i, a) * m(j, b);
+  const Eigen::Vector4d w(one.sigma(0, 0), one.sigma(0, 1), one.sigma(1, 0), one.sigma(1, 1));
+  const Eigen::Vector4d s0 = k.fullPivLu().solve(w);
+  Matrix2 sigma0;
+  sigma0 << s0[0], 0.5 * (s0[1] + s0[2]), 0.5 * (s0[1] + s0[2]), s0[3];
+  if (!(sigma0.determinant() > 0.0 && sigma0(0, 0) > 0.0))
+    throw std::invalid_argument("the start orbit's periodic Lyapunov solution is not positive definite: is the orbit stable?");
+  const int n = int(std::ceil(t / h - 1e-9));
+  const Frame f = n == 0 ? Frame{phase0_point, Matrix2::Identity(), sigma0}
+                         : integrate_frame(s, Frame{phase0_point, Matrix2::Identity(), sigma0}, 0.0, t / n, n);
+  OrbitFrame out;
+  out.t = t;
+  out.point = f.y;
+  out.sigma = 0.5 * (f.sigma + f.sigma.transpose());
+  return out;
+}
+
+}  // namespace escapade
