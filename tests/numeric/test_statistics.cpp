@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -392,4 +393,55 @@ TEST_CASE("summarize counts outcomes and reports the quartiles and rate", "[stat
   CHECK(s.upper_quartile.value == 8);
   CHECK(s.rate.rate == Approx(3.0 / 16.0));
   CHECK_THROWS_AS(summarize({}, 0.0), std::invalid_argument);
+}
+
+TEST_CASE("fit_barrier recovers the line log lambda = log C - U / sigma^2", "[statistics][barrier]") {
+  const std::vector<double> sigma = {0.003, 0.0035, 0.004, 0.0045, 0.0049};
+  const double U = 4.2e-5, log_c = -1.3;
+  SECTION("exact rates give the exact barrier and prefactor") {
+    std::vector<double> rate, error;
+    for (double s : sigma) {
+      rate.push_back(std::exp(log_c - U / (s * s)));
+      error.push_back(0.1);
+    }
+    const BarrierFit f = fit_barrier(sigma, rate, error);
+    CHECK(f.barrier == Approx(U).epsilon(1e-10));
+    CHECK(f.log_prefactor == Approx(log_c).epsilon(1e-10));
+    CHECK(f.chi_square == Approx(0.0).margin(1e-16));
+    CHECK(f.sigma_min == 0.003);
+    CHECK(f.sigma_max == 0.0049);
+  }
+  SECTION("the interval covers the true barrier at its nominal rate on simulated escape times") {
+    // 200 exponential escape times per sigma; rate = n / sum t, se(log rate) = 1 / sqrt(n).
+    std::mt19937_64 words(20261213);
+    auto uniform = [&] { return (double(words() >> 11) + 0.5) * 0x1.0p-53; };
+    const int replicates = 400, n = 200;
+    int covered = 0;
+    for (int r = 0; r < replicates; ++r) {
+      std::vector<RateEstimate> rates;
+      for (double s : sigma) {
+        const double lambda = std::exp(log_c - U / (s * s));
+        double exposure = 0.0;
+        for (int i = 0; i < n; ++i) exposure += -std::log(uniform()) / lambda;
+        RateEstimate e;
+        e.rate = n / exposure;
+        e.events = n;
+        rates.push_back(e);
+      }
+      const BarrierFit f = fit_barrier(sigma, rates);
+      covered += (f.lower <= U && U <= f.upper) ? 1 : 0;
+    }
+    // Binomial band: 0.95 +- 3 sqrt(0.95 * 0.05 / 400) = 0.95 +- 0.033. (The chi^2 scaling only
+    // widens, so coverage can sit a little above nominal.)
+    const double coverage = double(covered) / replicates;
+    CHECK(coverage > 0.95 - 0.033);
+    CHECK(coverage < 0.95 + 0.033 + 0.02);
+  }
+  SECTION("bad input is refused") {
+    CHECK_THROWS_AS(fit_barrier({0.003}, std::vector<double>{1e-3}, std::vector<double>{0.1}), std::invalid_argument);
+    CHECK_THROWS_AS(fit_barrier({0.003, 0.003}, std::vector<double>{1e-3, 2e-3}, std::vector<double>{0.1, 0.1}),
+                    std::invalid_argument);
+    CHECK_THROWS_AS(fit_barrier({0.003, 0.004}, std::vector<double>{0.0, 2e-3}, std::vector<double>{0.1, 0.1}),
+                    std::invalid_argument);
+  }
 }
