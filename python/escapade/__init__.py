@@ -23,6 +23,9 @@ from ._core import (  # noqa: F401
     harmonic_balance_curve,
     harmonic_balance_folds,
     shoot,
+    quasipotential,
+    quasipotential_curve,
+    barrier_fit,
 )
 
 OUTCOMES = ("escaped", "censored", "diverged")

@@ -130,4 +130,58 @@ void write_trials_csv(std::ostream& out, const std::vector<TrialResult>& trials,
     out << t.trial << ',' << to_string(t.outcome) << ',' << t.periods << ',' << t.x << ',' << t.v << '\n';
 }
 
+nlohmann::json to_json(const QuasipotentialSettings& s) {
+  const ActionPlotSettings& a = s.action_plot;
+  const MinimumActionSettings& d = s.minimum_action;
+  return {{"convention", "dv = f dt + sigma dW, S = 1/2 int (v' - f)^2 dt, rate ~ C exp(-U / sigma^2)"},
+          {"shooting", {{"run", s.shooting}, {"scheme", "RK4 on Hamilton's equations"}, {"steps_per_period", a.steps_per_period},
+                        {"launch_level", a.launch_level}, {"angles", a.angles}, {"phases", a.phases},
+                        {"refine_seeds", a.refine_seeds}, {"refine_evaluations", a.refine_evaluations},
+                        {"max_periods", a.max_periods}, {"bisections", a.bisections}}},
+          {"direct", {{"run", s.direct}, {"scheme", "central differences in x, damped Newton, Richardson in h"},
+                      {"coarse_steps_per_period", d.coarse_steps_per_period}, {"steps_per_period", d.steps_per_period},
+                      {"initial_periods", d.initial_periods}, {"max_periods", d.max_periods},
+                      {"horizon_tolerance", d.horizon_tolerance}}}};
+}
+
+nlohmann::json to_json(const Quasipotential& q) {
+  nlohmann::json j = {{"direction", to_string(q.direction)},
+                      {"Omega", q.model.Omega},
+                      {"barrier", q.barrier()},
+                      {"start", to_json(q.start)},
+                      {"destination", to_json(q.destination)},
+                      {"saddle", to_json(q.saddle)}};
+  if (q.has_shooting) {
+    const ActionPlotResult& r = q.shooting;
+    j["shooting"] = {{"barrier", r.barrier}, {"launch_angle", r.launch_angle}, {"launch_phase", r.launch_phase},
+                     {"scan_barrier", r.scan_barrier}, {"evaluations", r.evaluations}, {"seconds", r.seconds},
+                     {"crossing_time", r.path.crossing_time},
+                     {"crossing_point", {r.path.crossing_point[0], r.path.crossing_point[1]}}};
+  }
+  if (q.has_direct) {
+    const MinimumActionResult& r = q.direct;
+    j["direct"] = {{"barrier", r.barrier}, {"action_fine", r.action_fine}, {"action_half_step", r.action_half_step},
+                   {"start_phase", r.start_phase}, {"horizon_periods", r.horizon_periods}, {"horizons", r.horizons},
+                   {"actions", r.actions}, {"converged", r.converged}, {"newton_iterations", r.newton_iterations},
+                   {"phase_evaluations", r.phase_evaluations}, {"seconds", r.seconds}};
+  }
+  if (q.has_shooting && q.has_direct)
+    j["relative_difference"] = std::fabs(q.shooting.barrier - q.direct.barrier) / q.direct.barrier;
+  return j;
+}
+
+nlohmann::json to_json(const BarrierFit& f) {
+  return {{"barrier", f.barrier}, {"lower", f.lower}, {"upper", f.upper}, {"standard_error", f.standard_error},
+          {"confidence", f.confidence}, {"log_prefactor", f.log_prefactor}, {"chi_square", f.chi_square},
+          {"dof", f.dof}, {"sigma_window", {f.sigma_min, f.sigma_max}},
+          {"fit", "weighted least squares of log lambda = log C - U / sigma^2, se(log lambda) = 1 / sqrt(events)"}};
+}
+
+void write_path_csv(std::ostream& out, const EscapePath& path, const nlohmann::json& settings) {
+  out << "# quasipotential path; settings: " << settings.dump() << "\n";
+  out << "t,x,v,u,action\n" << std::setprecision(17);
+  for (std::size_t i = 0; i < path.t.size(); ++i)
+    out << path.t[i] << ',' << path.x[i] << ',' << path.v[i] << ',' << path.u[i] << ',' << path.action[i] << '\n';
+}
+
 }  // namespace escapade

@@ -285,14 +285,16 @@ MinimumActionResult minimum_action(const Oscillator& o, const State& start_point
   r.action_fine = newton(x, phi, m_fine);
   r.barrier = (4.0 * r.action_fine - r.action_half_step) / 3.0;
   r.start_phase = wrap(phi);
-  // The path on the finest grid: v by central differences, u = r_k, the action accumulated.
+  // The path from the finest grid at the coarse grid's spacing (plenty for a picture): v by central
+  // differences, u = r_k, the action accumulated over every fine point.
   const double h = o.period / m_fine, t0 = r.start_phase / (2.0 * pi) * o.period;
-  const std::size_t K = x.size() - 1;
+  const std::size_t K = x.size() - 1, stride = std::size_t(m_fine / m_coarse);
   double accumulated = 0.0;
   for (std::size_t k = 1; k < K; ++k) {
     const double v = (x[k + 1] - x[k - 1]) / (2.0 * h);
     const double u = (x[k + 1] - 2.0 * x[k] + x[k - 1]) / (h * h) - o.acceleration(t0 + h * double(k), x[k], v).a;
     accumulated += 0.5 * h * u * u;
+    if (k % stride != 0 && k != K - 1) continue;
     r.path.t.push_back(t0 + h * double(k));
     r.path.x.push_back(x[k]);
     r.path.v.push_back(v);

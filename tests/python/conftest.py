@@ -19,3 +19,11 @@ def paper_model():
     import escapade
 
     return escapade.Duffing()
+
+
+@pytest.fixture(scope="session")
+def quasipotential_cli():
+    path = ROOT / "build" / "quasipotential"
+    if not path.exists():
+        pytest.fail(f"{path} is not built: run scripts/build.sh first")
+    return str(path)

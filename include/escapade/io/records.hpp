@@ -4,6 +4,7 @@
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/mc/statistics.hpp"
+#include "escapade/quasipotential/quasipotential.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +27,13 @@ nlohmann::json run_settings(const EscapeProblem& problem, const EnsembleSettings
 // period doublings; write_response_csv gives one row per point of the curve.
 nlohmann::json to_json(const FrequencyResponse& response);
 void write_response_csv(std::ostream& out, const FrequencyResponse& response, const nlohmann::json& settings);
+
+// The quasipotential: settings of both methods, each method's barrier and what it took, and the
+// fit of Monte Carlo rates; write_path_csv gives one row per point of a path (t, x, v, u, action).
+nlohmann::json to_json(const QuasipotentialSettings& settings);
+nlohmann::json to_json(const Quasipotential& q);
+nlohmann::json to_json(const BarrierFit& f);
+void write_path_csv(std::ostream& out, const EscapePath& path, const nlohmann::json& settings);
 
 // One row per trial; the settings as '#' comment lines above the header (numpy and pandas skip them).
 void write_trials_csv(std::ostream& out, const std::vector<TrialResult>& trials, const nlohmann::json& settings);

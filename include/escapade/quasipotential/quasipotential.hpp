@@ -124,7 +124,7 @@ struct MinimumActionResult {
   int horizon_periods = 0;
   std::vector<int> horizons;      // every horizon tried, in periods
   std::vector<double> actions;    // the least action on each
-  EscapePath path;                // x, v = x', u and accumulated action on the grid
+  EscapePath path;                // x, v = x', u and accumulated action, at the coarse grid's spacing
   int newton_iterations = 0;      // over all horizons and phases
   int phase_evaluations = 0;      // start phases tried on the first horizon (eight, then NLopt Bobyqa)
   bool converged = false;         // the horizon criterion was met before max_periods
