@@ -95,7 +95,7 @@ struct Classifier {
 template <int L>
 void run_block(const PeriodStepper& stepper, const Classifier& classify, const std::vector<double>& xs,
                const std::vector<double>& vs, std::atomic<std::int64_t>& next, std::uint8_t* labels,
-               std::atomic<std::int64_t>* progress) {
+               std::atomic<std::int64_t>* progress, const std::atomic<bool>* cancel) {
   const std::int64_t nx = std::int64_t(xs.size()), total = nx * std::int64_t(vs.size());
   alignas(64) double x[L], v[L];
   std::int64_t point[L];
@@ -141,6 +141,7 @@ void run_block(const PeriodStepper& stepper, const Classifier& classify, const s
       progress->fetch_add(decided, std::memory_order_relaxed);
       decided = 0;
     }
+    if (cancel && cancel->load(std::memory_order_relaxed)) break;  // the points left stay undetermined
   }
   if (progress && decided > 0) progress->fetch_add(decided, std::memory_order_relaxed);
 }
@@ -233,7 +234,8 @@ std::vector<std::string> attractor_names(const std::vector<PeriodicOrbit>& orbit
 }
 
 BasinResult compute_basins(const Duffing& model, const std::vector<PeriodicOrbit>& stable_orbits,
-                           const BasinSettings& settings, std::atomic<std::int64_t>* progress) {
+                           const BasinSettings& settings, std::atomic<std::int64_t>* progress,
+                           const std::atomic<bool>* cancel) {
   const auto start = std::chrono::steady_clock::now();
   validate(settings);
   if (stable_orbits.empty()) throw std::invalid_argument("no stable orbit to compute basins of");
@@ -292,7 +294,8 @@ BasinResult compute_basins(const Duffing& model, const std::vector<PeriodicOrbit
   r.threads = threads;
   std::uint8_t* labels = r.labels.data();
 #pragma omp parallel num_threads(threads)
-  run_block<lanes>(stepper, classify, r.x, r.v, next, labels, progress);
+  run_block<lanes>(stepper, classify, r.x, r.v, next, labels, progress, cancel);
+  r.cancelled = cancel && cancel->load();
 
   r.counts.assign(r.attractors.size() + 2, 0);
   for (std::uint8_t l : r.labels) ++r.counts[l];

@@ -51,6 +51,7 @@ struct BasinResult {
   std::vector<std::int64_t> counts;        // per label, as fractions
   int threads = 0;                         // OpenMP threads the grid ran on
   double seconds = 0.0;                    // wall time of compute_basins (orbit search, balls, grid)
+  bool cancelled = false;                  // stopped by `cancel`: the points not reached are undetermined
 
   std::uint8_t diverged_label() const { return std::uint8_t(attractors.size()); }
   std::uint8_t undetermined_label() const { return std::uint8_t(attractors.size() + 1); }
@@ -63,9 +64,11 @@ struct BasinResult {
 // one not stable, two that coincide, or more than 250. The capture ball of each orbit starts at half the distance to
 // the nearest other orbit on the section: the other orbits given and every period-1 orbit on
 // the continued curve at this Omega (the saddles between them), and shrinks until safe. `progress`,
-// when given, counts decided grid points as the run goes (any thread may read it).
+// when given, counts decided grid points as the run goes (any thread may read it); `cancel`, when
+// given and set (from any thread), stops the grid within a period of each lane's integration.
 BasinResult compute_basins(const Duffing& model, const std::vector<PeriodicOrbit>& stable_orbits,
-                           const BasinSettings& settings, std::atomic<std::int64_t>* progress = nullptr);
+                           const BasinSettings& settings, std::atomic<std::int64_t>* progress = nullptr,
+                           const std::atomic<bool>* cancel = nullptr);
 
 // The settings' checks alone (the same std::invalid_argument messages), for a command line to
 // fail before its outputs are opened.
