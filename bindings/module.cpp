@@ -10,17 +10,21 @@
 #include "escapade/sysid/simulated_sweep.hpp"
 #include "escapade/sysid/trial_protocol.hpp"
 #include "escapade/version.hpp"
+#include "watch.hpp"
 
 #include <pybind11/complex.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
 namespace py = pybind11;
 using namespace escapade;
+using bindings::Watch;
+using bindings::watched;
 
 namespace {
 
@@ -95,18 +99,113 @@ py::dict problem_dict(const EscapeProblem& p) {
   return d;
 }
 
+// escape_mc's default: the rate's tail starts after three e-folding times of the start
+// attractor's slowest Floquet multiplier (the trials have then spread into the quasi-stationary
+// distribution, and the survival is exponential), and at the latest at half the horizon.
+double default_tail_start(const EscapeProblem& p, std::int64_t periods) {
+  const double mu = std::abs(p.start_orbit().multipliers[0]);
+  const double relaxation = mu < 1.0 ? -1.0 / std::log(mu) : double(periods);
+  return std::min(std::ceil(3.0 * relaxation), 0.5 * double(periods));
+}
+
+py::dict quantile_dict(const QuantileEstimate& q) {
+  py::dict d;
+  d["probability"] = q.probability;
+  d["reached"] = q.reached;
+  d["value"] = q.value;
+  d["lower"] = q.lower;
+  d["upper"] = q.upper;
+  return d;
+}
+
+py::dict rate_dict(const RateEstimate& r) {
+  py::dict d;
+  d["rate"] = r.rate;
+  d["lower"] = r.lower;
+  d["upper"] = r.upper;
+  d["tail_start"] = r.tail_start;
+  d["events"] = r.events;
+  d["exposure"] = r.exposure;
+  d["confidence"] = r.confidence;
+  return d;
+}
+
+py::dict statistics_dict(const std::vector<TrialResult>& trials, double tail_start, double confidence,
+                         std::int64_t horizon, int bin_size, int draws, std::uint64_t seed) {
+  const EscapeStatistics st = summarize(trials, tail_start, confidence);
+  const SurvivalCurve km = kaplan_meier(trials);
+  std::vector<double> grid;
+  for (int i = 0; i <= 100; ++i) grid.push_back(double(horizon) * i / 100.0);
+  const int bin = std::min<int>(bin_size, int(trials.size()));
+  const ResampledSurvival rs = resampled_survival(trials, grid, bin, draws, seed);
+  py::dict survival;
+  survival["time"] = vector_array(km.time);
+  survival["survival"] = vector_array(km.survival);
+  survival["std_error"] = vector_array(km.std_error);
+  survival["at_risk"] = py::array_t<int>(km.at_risk.size(), km.at_risk.data());
+  survival["events"] = py::array_t<int>(km.events.size(), km.events.data());
+  py::dict resampled;
+  resampled["time"] = vector_array(rs.time);
+  resampled["mean"] = vector_array(rs.mean);
+  resampled["std_dev"] = vector_array(rs.std_dev);
+  resampled["bin_size"] = rs.bin_size;
+  resampled["draws"] = rs.draws;
+  py::dict d;
+  d["trials"] = st.trials;
+  d["escaped"] = st.escaped;
+  d["censored"] = st.censored;
+  d["diverged"] = st.diverged;
+  d["median"] = quantile_dict(st.median);
+  d["lower_quartile"] = quantile_dict(st.lower_quartile);
+  d["upper_quartile"] = quantile_dict(st.upper_quartile);
+  d["rate"] = rate_dict(st.rate);
+  d["survival"] = survival;
+  d["survival_resampled"] = resampled;
+  return d;
+}
+
+std::vector<TrialResult> trials_from_arrays(py::array_t<std::uint8_t> outcome, py::array_t<std::int64_t> periods) {
+  if (outcome.ndim() != 1 || periods.ndim() != 1 || outcome.size() != periods.size())
+    throw std::invalid_argument("outcome and periods must be 1-d arrays of the same length");
+  std::vector<TrialResult> t(std::size_t(outcome.size()));
+  const auto oc = outcome.unchecked<1>();
+  const auto pe = periods.unchecked<1>();
+  for (py::ssize_t i = 0; i < outcome.size(); ++i) {
+    if (oc(i) > 2) throw std::invalid_argument("outcome codes are 0 escaped, 1 censored, 2 diverged");
+    if (pe(i) < 0) throw std::invalid_argument("periods must be >= 0");
+    t[std::size_t(i)] = TrialResult{std::uint32_t(i), Outcome(oc(i)), pe(i), 0.0, 0.0};
+  }
+  return t;
+}
+
+py::dict model_dict(const Duffing& m) {
+  py::dict d;
+  d["eta"] = m.eta;
+  d["alpha"] = m.alpha;
+  d["beta"] = m.beta;
+  d["F"] = m.F;
+  d["Omega"] = m.Omega;
+  return d;
+}
+
 py::dict ensemble(const Duffing& model, double sigma, std::uint32_t trials, std::int64_t periods, double dt,
                   std::uint64_t seed, int threads, const std::string& start, double capture_radius,
-                  std::uint32_t first_trial) {
+                  std::uint32_t first_trial, double tail_start, const py::object& progress) {
   const EnsembleSettings s = settings(sigma, trials, periods, dt, seed, threads, first_trial);
   validate(s, model);
+  const StartAttractor from = parse_start(start);
   EscapeProblem problem;
   EnsembleRun run;
-  {
-    py::gil_scoped_release release;
-    problem = make_escape_problem(model, parse_start(start), capture_radius);
-    run = run_ensemble(problem, s);
-  }
+  EnsembleProgress p;
+  p.total = std::int64_t(trials) * periods;  // known now, so the bar has its length from the start
+  const std::int64_t total = p.total;
+  watched(
+      [&] {
+        problem = make_escape_problem(model, from, capture_radius);
+        run = run_ensemble(problem, s, &p);
+        return 0;
+      },
+      Watch{&p.done, &total, &p.cancel}, progress);
   const std::size_t n = run.trials.size();
   py::array_t<std::uint32_t> trial(n);
   py::array_t<std::uint8_t> outcome(n);
@@ -125,6 +224,22 @@ py::dict ensemble(const Duffing& model, double sigma, std::uint32_t trials, std:
     xs(i) = t.x;
     vs(i) = t.v;
   }
+  const double tail = tail_start >= 0.0 ? tail_start : default_tail_start(problem, periods);
+  py::dict set;
+  set["model"] = model_dict(model);
+  set["sigma"] = sigma;
+  set["trials"] = trials;
+  set["first_trial"] = first_trial;
+  set["periods"] = periods;
+  set["dt"] = dt;
+  set["dt_eff"] = run.grid.dt;
+  set["steps_per_period"] = run.grid.steps_per_period;
+  set["seed"] = seed;
+  set["start"] = start;
+  set["scheme"] = "euler-maruyama";
+  set["noise"] = "philox4x32-10";
+  set["tail_start"] = tail;
+  set["version"] = version;
   py::dict d;
   d["trial"] = trial;
   d["outcome"] = outcome;
@@ -134,6 +249,8 @@ py::dict ensemble(const Duffing& model, double sigma, std::uint32_t trials, std:
   d["dt_eff"] = run.grid.dt;
   d["steps_per_period"] = run.grid.steps_per_period;
   d["problem"] = problem_dict(problem);
+  d["settings"] = set;
+  d["statistics"] = statistics_dict(run.trials, tail, 0.95, periods, 50, 10, seed);
   return d;
 }
 
@@ -141,12 +258,9 @@ py::dict replay(const Duffing& model, double sigma, std::uint32_t trial, std::in
                 std::uint64_t seed, const std::string& start, double capture_radius) {
   const EnsembleSettings s = settings(sigma, 1, periods, dt, seed, 1, trial);
   validate(s, model);
-  TrialReplay r;
-  {
-    py::gil_scoped_release release;
-    const EscapeProblem problem = make_escape_problem(model, parse_start(start), capture_radius);
-    r = replay_trial(problem, s, trial);
-  }
+  const StartAttractor from = parse_start(start);
+  const TrialReplay r = watched(
+      [&] { return replay_trial(make_escape_problem(model, from, capture_radius), s, trial); }, Watch{}, py::none());
   py::array_t<double> points({py::ssize_t(r.section_points.size()), py::ssize_t(2)});
   auto pts = points.mutable_unchecked<2>();
   for (std::size_t i = 0; i < r.section_points.size(); ++i) {
@@ -308,7 +422,24 @@ PYBIND11_MODULE(_core, m) {
   m.def("run_ensemble", &ensemble, py::arg("model"), py::arg("sigma"), py::arg("trials") = 200,
         py::arg("periods") = 5000, py::arg("dt") = 1e-4, py::arg("seed") = 1, py::arg("threads") = 0,
         py::arg("start") = "high", py::arg("capture_radius") = 0.0, py::arg("first_trial") = 0,
-        "Monte Carlo escape trials; outcome codes 0 escaped, 1 censored, 2 diverged. Releases the GIL.");
+        py::arg("tail_start") = -1.0, py::arg("progress") = py::none(),
+        "Monte Carlo escape trials; outcome codes 0 escaped, 1 censored, 2 diverged. Releases the GIL;\n"
+        "progress(done, total) is called in trial-periods a few times a second; Ctrl-C stops the run.");
+
+  m.def(
+      "escape_statistics",
+      [](py::array_t<std::uint8_t> outcome, py::array_t<std::int64_t> periods, double tail_start, double confidence,
+         int bin_size, int draws, std::uint64_t seed) {
+        const std::vector<TrialResult> t = trials_from_arrays(outcome, periods);
+        std::int64_t horizon = 0;
+        for (const TrialResult& r : t) horizon = std::max(horizon, r.periods);
+        return statistics_dict(t, tail_start, confidence, horizon, bin_size, draws, seed);
+      },
+      py::arg("outcome"), py::arg("periods"), py::arg("tail_start"), py::arg("confidence") = 0.95,
+      py::arg("bin_size") = 50, py::arg("draws") = 10, py::arg("seed") = 0,
+      "escape_mc's statistics of trials given as outcome codes and periods: counts, median and quartiles\n"
+      "(Brookmeyer-Crowley intervals), the escape rate from the exponential tail after tail_start (Poisson\n"
+      "interval), the Kaplan-Meier survival and the paper's resampled P_H(t).");
 
   m.def("replay_trial", &replay, py::arg("model"), py::arg("sigma"), py::arg("trial"), py::arg("periods") = 5000,
         py::arg("dt") = 1e-4, py::arg("seed") = 1, py::arg("start") = "high", py::arg("capture_radius") = 0.0,
@@ -323,12 +454,7 @@ PYBIND11_MODULE(_core, m) {
         s.f_n = f_n;
         s.max_step = max_step;
         s.steps_per_period = steps_per_period;
-        FrequencyResponse r;
-        {
-          py::gil_scoped_release release;
-          r = continue_frequency_response(model, s);
-        }
-        return response_dict(r);
+        return response_dict(watched([&] { return continue_frequency_response(model, s); }, Watch{}, py::none()));
       },
       py::arg("model"), py::arg("omega_min") = 0.75, py::arg("omega_max") = 1.05, py::arg("f_n") = 20.0,
       py::arg("max_step") = 0.02, py::arg("steps_per_period") = 1024,
@@ -338,7 +464,7 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "basins",
       [](const Duffing& model, int nx, int nv, double x_min, double x_max, double v_min, double v_max, double phase,
-         int max_periods, int steps_per_period, int threads) {
+         int max_periods, int steps_per_period, int threads, const py::object& progress) {
         BasinSettings s;
         s.nx = nx;
         s.nv = nv;
@@ -351,15 +477,18 @@ PYBIND11_MODULE(_core, m) {
         s.steps_per_period = steps_per_period;
         s.threads = threads;
         validate(s);
-        BasinResult r;
-        {
-          py::gil_scoped_release release;
-          std::vector<PeriodicOrbit> stable;
-          for (const PeriodicOrbit& o : continued_orbits(model))
-            if (o.stability == Stability::stable) stable.push_back(o);
-          if (stable.empty()) throw std::invalid_argument("no stable period-1 orbit at this Omega");
-          r = compute_basins(model, stable, s);
-        }
+        std::atomic<std::int64_t> done{0};
+        std::atomic<bool> cancel{false};
+        const std::int64_t total = std::int64_t(nx) * nv;
+        const BasinResult r = watched(
+            [&] {
+              std::vector<PeriodicOrbit> stable;
+              for (const PeriodicOrbit& o : continued_orbits(model))
+                if (o.stability == Stability::stable) stable.push_back(o);
+              if (stable.empty()) throw std::invalid_argument("no stable period-1 orbit at this Omega");
+              return compute_basins(model, stable, s, &done, &cancel);
+            },
+            Watch{&done, &total, &cancel}, progress);
         py::array_t<std::uint8_t> labels({py::ssize_t(nv), py::ssize_t(nx)});
         std::copy(r.labels.begin(), r.labels.end(), labels.mutable_data());
         py::list attractors, legend;
@@ -386,9 +515,10 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("model"), py::arg("nx") = 401, py::arg("nv") = 401, py::arg("x_min") = -1.5, py::arg("x_max") = 1.5,
       py::arg("v_min") = -1.5, py::arg("v_max") = 1.5, py::arg("phase") = 0.0, py::arg("max_periods") = 3000,
-      py::arg("steps_per_period") = 128, py::arg("threads") = 0,
+      py::arg("steps_per_period") = 128, py::arg("threads") = 0, py::arg("progress") = py::none(),
       "Basins of attraction on the section at `phase`: labels[i, j] for (x[j], v[i]), one label per stable\n"
-      "orbit (see 'legend'), then diverged, then undetermined. Releases the GIL.");
+      "orbit (see 'legend'), then diverged, then undetermined. Releases the GIL; progress(done, total) counts\n"
+      "decided grid points; Ctrl-C stops the run.");
 
   m.def(
       "read_sweep",
@@ -418,12 +548,7 @@ PYBIND11_MODULE(_core, m) {
       "fit_numerical",
       [](py::array_t<double> omega, py::array_t<double> amplitude, py::array_t<int> sign, const Duffing& start) {
         const SweepData d = sweep_from_arrays(omega, amplitude, sign);
-        FitResult f;
-        {
-          py::gil_scoped_release release;
-          f = fit_numerical(d, start);
-        }
-        return fit_dict(f);
+        return fit_dict(watched([&] { return fit_numerical(d, start); }, Watch{}, py::none()));
       },
       py::arg("omega"), py::arg("amplitude"), py::arg("sign"), py::arg("start"),
       "Step 2: (beta, F, eta) refined against the continued response with NLopt BOBYQA, from `start`.");
@@ -440,11 +565,7 @@ PYBIND11_MODULE(_core, m) {
         s.sigma = sigma;
         s.measurement_noise = measurement_noise;
         s.seed = seed;
-        std::vector<SweepSample> samples;
-        {
-          py::gil_scoped_release release;
-          samples = simulate_sweep(model, s);
-        }
+        const std::vector<SweepSample> samples = watched([&] { return simulate_sweep(model, s); }, Watch{}, py::none());
         if (!csv_path.empty()) {
           AtomicFile file(csv_path);
           write_sweep_csv(file.stream(), samples, sweep_settings_json(model, s));
@@ -480,11 +601,7 @@ PYBIND11_MODULE(_core, m) {
         s.seed = seed;
         s.trial = trial;
         s.dt = dt;
-        ProtocolRun r;
-        {
-          py::gil_scoped_release release;
-          r = simulate_trial_protocol(model, s);
-        }
+        const ProtocolRun r = watched([&] { return simulate_trial_protocol(model, s); }, Watch{}, py::none());
         py::dict d;
         d["t_s"] = vector_array(r.t_s);
         d["x"] = vector_array(r.x);
