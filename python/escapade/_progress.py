@@ -1,0 +1,36 @@
+"""The progress argument of long runs: a tqdm bar fed by the C++ run's counter."""
+from __future__ import annotations
+
+import contextlib
+import sys
+
+
+@contextlib.contextmanager
+def progress_callback(progress, description: str, unit: str):
+    """Yields what the C++ function takes as `progress`: None (no reporting) or a callable
+    (done, total). progress None: a bar when stderr is a terminal; True/False: always/never;
+    a callable: called as progress(done, total) itself."""
+    if callable(progress):
+        yield progress
+        return
+    show = sys.stderr.isatty() if progress is None else bool(progress)
+    if not show:
+        yield None
+        return
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:  # the bar is a convenience: without tqdm the run goes on silently
+        yield None
+        return
+    bar = tqdm(desc=description, unit=unit, unit_scale=True, leave=False, dynamic_ncols=True)
+
+    def update(done, total):
+        if total and bar.total != total:
+            bar.total = total
+        bar.n = done
+        bar.refresh()
+
+    try:
+        yield update
+    finally:
+        bar.close()
