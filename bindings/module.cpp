@@ -202,7 +202,7 @@ py::dict ensemble(const Duffing& model, double sigma, std::uint32_t trials, std:
   watched(
       [&] {
         problem = make_escape_problem(model, from, capture_radius);
-        run = run_ensemble(problem, s, &p);
+        if (!p.cancel) run = run_ensemble(problem, s, &p);  // the set-up (about a second) does not poll
         return 0;
       },
       Watch{&p.done, &total, &p.cancel}, progress);
