@@ -13,3 +13,9 @@ pybind11_add_module(_core NO_EXTRAS module.cpp quasipotential.cpp)
 target_link_libraries(_core PRIVATE escapade::escapade)
 # Built into the package folder, so that `python/` on the path is the package, as installed.
 set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PROJECT_SOURCE_DIR}/python/escapade")
+# pip install . (scikit-build-core): the module goes into the package, nothing else. An editable
+# install (scripts/setup.sh) imports the package from python/, where the module is built: a copy
+# installed beside it would go stale at the next build.
+if(SKBUILD AND NOT SKBUILD_STATE STREQUAL "editable")
+  install(TARGETS _core LIBRARY DESTINATION escapade COMPONENT python)
+endif()

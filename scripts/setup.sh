@@ -22,13 +22,22 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-python_packages=(numpy scipy pytest pybind11)
+python_packages=(numpy scipy pytest pybind11 scikit-build-core matplotlib tqdm)
 if [ ! -x .venv/bin/python ]; then
   echo "setup: creating the virtual environment .venv" >&2
   python3 -m venv .venv
 fi
-if ! .venv/bin/python -c "import numpy, scipy, pytest, pybind11" 2>/dev/null; then
+if ! .venv/bin/python -c "import numpy, scipy, pytest, pybind11, scikit_build_core, matplotlib, tqdm" 2>/dev/null; then
   echo "setup: installing Python packages: ${python_packages[*]}" >&2
   .venv/bin/python -m pip install -q --upgrade pip
   .venv/bin/python -m pip install -q "${python_packages[@]}"
+fi
+
+# escapade itself, editable: `import escapade` in .venv reads python/escapade, where CMake builds
+# the module. pip's build (scikit-build-core) runs in build/ with the tests and benchmarks on,
+# the same tree as `cmake --preset default`, so the C++ is compiled once for both.
+if ! .venv/bin/python -m pip show -q escapade >/dev/null 2>&1; then
+  echo "setup: installing escapade into .venv (editable; builds the C++ in build/)" >&2
+  CMAKE_GENERATOR=Ninja .venv/bin/python -m pip install -q --no-build-isolation --no-deps -e . \
+    -Cbuild-dir=build -Ccmake.define.ESCAPADE_BUILD_TESTS=ON -Ccmake.define.ESCAPADE_BUILD_BENCH=ON
 fi

@@ -4,4 +4,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
 ctest --preset default -j "$(nproc)"
-PYTHONPATH="$PWD/python" .venv/bin/python -m pytest tests/python -q
+.venv/bin/python -m pytest tests/python -q
