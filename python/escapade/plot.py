@@ -1,0 +1,144 @@
+"""Plots of escapade's results, one function per kind of figure of the paper. Each draws on the
+matplotlib Axes it is given from the arrays it is given (results of the library or the data
+files `python -m escapade reproduce` writes) and computes nothing itself."""
+from __future__ import annotations
+
+import numpy as np
+
+# The paper's basin colours: high red, low green, diverged blue; undetermined points grey.
+BASIN_COLOURS = {"high": "#d62728", "low": "#2ca02c", "diverged": "#1f77b4", "undetermined": "#bbbbbb"}
+# The paper marks the high attractor with a circle and the low one with a square.
+ATTRACTOR_MARKERS = {"high": "o", "low": "s", "saddle": "X"}
+F_N = 20.0  # Hz: f = Omega f_n, the paper's nondimensionalisation
+
+
+def hz_axis(ax, f_n=F_N):
+    """A secondary x axis in Hz above a nondimensional frequency axis."""
+    top = ax.secondary_xaxis("top", functions=(lambda w: w * f_n, lambda f: f / f_n))
+    top.set_xlabel(f"forcing frequency $f$ (Hz), $f = \\Omega \\times {f_n:g}$ Hz")
+    return top
+
+
+def frequency_response(ax, omega, amplitude, stable, folds=(), label=None, colour="k", f_n=F_N):
+    """A frequency response: stable points solid, unstable dashed (split into runs so that no
+    line joins across a change of stability); folds (a list of (name, omega, amplitude)) marked."""
+    omega, amplitude, stable = np.asarray(omega), np.asarray(amplitude), np.asarray(stable, bool)
+    cuts = np.flatnonzero(np.diff(stable.astype(int))) + 1
+    first = {True: True, False: True}
+    for piece in np.split(np.arange(len(omega)), cuts):
+        if len(piece) == 0:
+            continue
+        s = bool(stable[piece[0]])
+        # Runs overlap by one point, so the curve stays continuous through a change of stability.
+        idx = np.r_[piece, piece[-1] + 1] if piece[-1] + 1 < len(omega) else piece
+        name = None
+        if first[s] and label:
+            name = f"{label}, {'stable' if s else 'unstable'}"
+            first[s] = False
+        ax.plot(omega[idx], amplitude[idx], "-" if s else "--", color=colour, lw=1.6 if s else 1.1, label=name)
+    for name, w, a in folds:
+        ax.plot([w], [a], "D", color=colour, ms=6, mfc="white", mew=1.5)
+        # jump-down sits at the top of the curve, with room above it; jump-up's label goes to the
+        # empty middle of the plot, between the low and the saddle branch, with an arrow
+        text = f"{name}\n$\\Omega$ = {w:.4f} ({w * f_n:.2f} Hz)"
+        if name.startswith("jump-down"):
+            ax.annotate(text, (w, a), textcoords="offset points", xytext=(8, 8), va="bottom", fontsize=8, color=colour)
+        else:
+            ax.annotate(text, (w, a), textcoords="axes fraction", xytext=(0.45, 0.3), ha="center", fontsize=8,
+                        color=colour, arrowprops=dict(arrowstyle="->", color=colour, lw=0.8))
+    ax.set_xlabel(r"nondimensional forcing frequency $\Omega$")
+    ax.set_ylabel("first-harmonic amplitude")
+
+
+def basins(ax, labels, x, v, legend, attractors=(), saddle=None, title=None):
+    """A basin map: labels[i, j] at (x[j], v[i]) in the paper's colours, attractors marked."""
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch
+
+    colours = [BASIN_COLOURS.get(name, "#9467bd") for name in legend]
+    ax.imshow(labels, origin="lower", extent=(x[0], x[-1], v[0], v[-1]), cmap=ListedColormap(colours),
+              vmin=-0.5, vmax=len(legend) - 0.5, interpolation="nearest", aspect="auto")
+    handles = [Patch(color=c, label=f"{n} basin" if n in ("high", "low") else n)
+               for n, c in zip(legend, colours) if n != "undetermined" or np.any(labels == legend.index(n))]
+    for name, point in attractors:
+        h, = ax.plot(*point, ATTRACTOR_MARKERS.get(name, "o"), color="white", mec="black", ms=9, mew=1.5,
+                     ls="none", label=f"{name} attractor")
+        handles.append(h)
+    if saddle is not None:
+        h, = ax.plot(*saddle, ATTRACTOR_MARKERS["saddle"], color="yellow", mec="black", ms=9, ls="none",
+                     label="saddle orbit")
+        handles.append(h)
+    ax.set_xlabel(r"displacement $x$ (phase-0 section)")
+    ax.set_ylabel(r"velocity $\dot x$")
+    if title:
+        ax.set_title(title, fontsize=10)
+    return handles
+
+
+def trial_norm(ax, periods, norm, escape_period, high_norm=None, low_norm=None):
+    """The Euclidean norm of the section point against periods, the escape as a dashed line."""
+    ax.plot(periods, norm, ".", ms=2.5, color="#444444", label="section point after each period")
+    if high_norm is not None:
+        ax.axhline(high_norm, color=BASIN_COLOURS["high"], lw=1, label="high attractor")
+    if low_norm is not None:
+        ax.axhline(low_norm, color=BASIN_COLOURS["low"], lw=1, label="low attractor")
+    ax.axvline(escape_period, color="k", ls="--", lw=1.2, label=f"escape at period {escape_period}")
+    ax.set_xlabel("time (forcing periods)")
+    ax.set_ylabel(r"$|(x, \dot x)|$ on the phase-0 section")
+
+
+def medians(ax, x, value, lower, upper, horizon, xlabel):
+    """Median escape periods with their 95% intervals on a log axis; a median not reached within
+    the horizon is drawn as a triangle at the horizon."""
+    x, value, lower, upper = map(np.asarray, (x, value, lower, upper))
+    reached = np.isfinite(value)
+    up = np.where(np.isfinite(upper), upper, horizon)
+    ax.errorbar(x[reached], value[reached], yerr=[value[reached] - lower[reached], up[reached] - value[reached]],
+                fmt="o", color="k", capsize=3, label="median, 95% interval")
+    if np.any(~reached):
+        ax.plot(x[~reached], np.full((~reached).sum(), horizon), "^", color="0.5", ms=8,
+                label="median beyond the horizon")
+    ax.axhline(horizon, color="0.6", lw=0.8, ls=":", label=f"horizon ({horizon} periods)")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("median escape time (forcing periods)")
+
+
+def escape_boxes(ax, groups, positions_labels, horizon, xlabel):
+    """Box plots of escape periods, one per group; trials that did not escape count at the horizon
+    (the box then reaches it), and each box carries the fraction that escaped."""
+    data = [np.minimum(g["periods"], horizon) for g in groups]
+    positions = np.arange(1, len(data) + 1)
+    ax.boxplot(data, positions=positions, whis=(5, 95), showfliers=True, flierprops=dict(ms=2, alpha=0.4))
+    ax.set_xticks(positions, positions_labels)
+    ax.axhline(horizon, color="0.6", lw=0.8, ls=":")
+    for i, g in enumerate(groups, start=1):
+        ax.annotate(f"{100 * g['escaped_fraction']:.0f}%", (i, horizon), textcoords="offset points", xytext=(0, 3),
+                    ha="center", fontsize=8)
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("escape time (forcing periods)")
+
+
+def survival(ax, curves, labels, colours):
+    """The paper's P_H(t) (bins of 50 trials, 10 draws): mean with a band of one standard deviation."""
+    for c, label, colour in zip(curves, labels, colours):
+        t, m, s = np.asarray(c["time"]), np.asarray(c["mean"]), np.nan_to_num(np.asarray(c["std_dev"]))
+        ax.plot(t, m, color=colour, label=label)
+        ax.fill_between(t, m - s, m + s, color=colour, alpha=0.2, lw=0)
+    ax.set_ylim(0, 1.02)
+    ax.set_xlabel("time (forcing periods)")
+    ax.set_ylabel(r"$P_H(t)$, probability of remaining high")
+
+
+def log_rate(ax, sigma, rate, lower, upper, fit):
+    """log lambda against 1 / sigma^2 with the fitted line log lambda = -U / sigma^2 + log C."""
+    sigma, rate, lower, upper = map(np.asarray, (sigma, rate, lower, upper))
+    x = 1.0 / sigma**2
+    ax.errorbar(x, np.log(rate), yerr=[np.log(rate) - np.log(lower), np.log(upper) - np.log(rate)], fmt="o",
+                color="k", capsize=3, label="Monte Carlo rate, 95% interval")
+    xs = np.linspace(x.min(), x.max(), 50)
+    ax.plot(xs, fit["log_prefactor"] - fit["barrier"] * xs, "-", color="#d62728",
+            label=f"fit: $U$ = {fit['barrier']:.3g} [{fit['barrier_low']:.3g}, {fit['barrier_high']:.3g}]")
+    ax.set_xlabel(r"$1/\sigma^2$")
+    ax.set_ylabel(r"$\log\lambda$ ($\lambda$ per forcing period)")

@@ -1,0 +1,560 @@
+"""`python -m escapade reproduce`: the paper's simulation figures from the library.
+
+Each figure is a function in FIGURES: it computes what it needs through a Context (which caches
+the Monte Carlo ensembles that several figures share), saves the data behind the figure beside it
+(NAME.npz with the arrays, NAME.json with the settings, seeds, scheme, version and key numbers),
+draws NAME.png and NAME.pdf, and returns a Record for report.md. Adding a figure is adding a
+function to FIGURES.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+import escapade
+
+from . import plot
+
+# The paper's model (eq. of the system model) and its frequency scale.
+PAPER = dict(eta=0.009, alpha=1.0, beta=-0.48, F=0.007)
+F_N = 20.0
+
+# Sizes: the paper's (200 trials per point, 5000 periods, dt = 1e-4, sigma 0.003 to 0.0049), and
+# a quick set for tests and a first look. Quick keeps the paper's dt: explicit Euler-Maruyama at
+# dt = 1e-3 adds an anti-damping of about dt/2 against eta/2 = 0.0045 and makes escapes four times
+# slower (median 1276 instead of 291 periods at sigma = 0.0045); it saves time by fewer trials, a
+# shorter horizon, sigma from 0.0036 up (where the median is well inside 2000 periods) and coarser
+# basin grids.
+SIZES = {
+    "paper": dict(trials=200, periods=5000, dt=1e-4, sigmas=[0.0030, 0.0033, 0.0036, 0.0039, 0.0042, 0.0045, 0.0049],
+                  frequencies_hz=[17.5, 18.0, 18.5, 19.0], frequency_sigma=0.0049, basin_grid=1000,
+                  trial_sigma=0.0045),
+    "quick": dict(trials=64, periods=2000, dt=1e-4, sigmas=[0.0036, 0.0040, 0.0045, 0.0050],
+                  frequencies_hz=[17.5, 18.0, 18.5, 19.0], frequency_sigma=0.0049, basin_grid=301,
+                  trial_sigma=0.0045),
+}
+SEED = 1
+
+
+@dataclasses.dataclass
+class Record:
+    """What report.md says about one figure."""
+    name: str
+    title: str
+    description: str
+    settings: dict
+    numbers: dict
+    files: list
+
+
+def model(Omega=0.9):
+    return escapade.Duffing(Omega=Omega, **PAPER)
+
+
+def fit_barrier_wls(sigma, rate, rate_low, rate_high, confidence=0.95):
+    """log lambda = -U / sigma^2 + log C by weighted least squares, each point weighted by the
+    width of its rate interval on the log scale (sd = (log hi - log lo) / (2 z)); points without
+    escapes (rate 0) carry no log and are left out. Returns barrier (U) with its interval,
+    log_prefactor and the sigma window used. Stands in for escapade.barrier_fit where that is
+    missing (same keys)."""
+    sigma, rate, lo, hi = map(lambda a: np.asarray(a, float), (sigma, rate, rate_low, rate_high))
+    ok = (rate > 0) & (lo > 0) & np.isfinite(hi)
+    if ok.sum() < 2:
+        raise ValueError("the barrier fit needs at least two rates with escapes")
+    z = 1.959963984540054 if confidence == 0.95 else float(__import__("scipy.stats").stats.norm.ppf(0.5 + confidence / 2))
+    x, y = 1.0 / sigma[ok] ** 2, np.log(rate[ok])
+    sd = (np.log(hi[ok]) - np.log(lo[ok])) / (2 * z)
+    w = 1.0 / sd**2
+    design = np.column_stack([np.ones_like(x), -x])  # y = logC - U x
+    cov = np.linalg.inv(design.T @ (design * w[:, None]))
+    log_c, barrier = cov @ (design.T @ (w * y))
+    se = math.sqrt(cov[1, 1])
+    return dict(barrier=float(barrier), barrier_low=float(barrier - z * se), barrier_high=float(barrier + z * se),
+                log_prefactor=float(log_c), sigma=[float(sigma[ok].min()), float(sigma[ok].max())])
+
+
+def barrier_fit(sigma, rate, rate_low, rate_high):
+    """The library's fit when it has one, else the weighted least squares here."""
+    fit = getattr(escapade, "barrier_fit", None)
+    if fit is not None:
+        return fit(sigma, rate, rate_low, rate_high)
+    return fit_barrier_wls(sigma, rate, rate_low, rate_high)
+
+
+def _jsonable(x):
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return _jsonable(x.tolist())
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, (float, np.floating)):
+        x = float(x)
+        return x if math.isfinite(x) else str(x)  # JSON has no inf or NaN
+    if isinstance(x, complex):
+        return [x.real, x.imag]
+    return x
+
+
+class Context:
+    """The run's settings, output folder, shared ensembles and progress."""
+
+    def __init__(self, out, size, progress):
+        self.out = pathlib.Path(out)
+        self.size_name = size
+        self.size = SIZES[size]
+        self.progress = progress
+        self.ensembles = {}
+        self.overall = None  # the bar over all planned trial-periods, with the time left
+        self.overall_done = 0
+
+    def base_settings(self):
+        return dict(model=PAPER, f_n=F_N, size=self.size_name, seed=SEED, version=escapade.__version__,
+                    scheme="explicit Euler-Maruyama, dt_eff = T / round(T / dt); Philox4x32-10 noise")
+
+    def ensemble(self, Omega, sigma):
+        key = (round(Omega, 12), round(sigma, 12))
+        if key not in self.ensembles:
+            s = self.size
+            offset = self.overall_done
+
+            def tick(done, total):
+                if self.overall is not None:
+                    self.overall.n = offset + done
+                    self.overall.refresh()
+
+            t0 = time.perf_counter()
+            run = escapade.run_ensemble(model(Omega), sigma, trials=s["trials"], periods=s["periods"], dt=s["dt"],
+                                        seed=SEED, progress=tick if self.overall is not None else False)
+            run["wall_seconds"] = time.perf_counter() - t0
+            self.overall_done += s["trials"] * s["periods"]
+            self.ensembles[key] = run
+        return self.ensembles[key]
+
+    def planned_trial_periods(self):
+        s = self.size
+        points = {(0.9, x) for x in s["sigmas"]} | {(f / F_N, s["frequency_sigma"]) for f in s["frequencies_hz"]}
+        return len(points) * s["trials"] * s["periods"]
+
+    def save(self, name, fig, arrays, meta):
+        """NAME.png, NAME.pdf, NAME.npz, NAME.json; returns the file names."""
+        self.out.mkdir(parents=True, exist_ok=True)
+        files = [f"{name}.png", f"{name}.pdf", f"{name}.npz", f"{name}.json"]
+        fig.savefig(self.out / files[0], dpi=150, bbox_inches="tight")
+        fig.savefig(self.out / files[1], bbox_inches="tight")
+        import matplotlib.pyplot as plt
+        plt.close(fig)
+        np.savez_compressed(self.out / files[2], **arrays)
+        (self.out / files[3]).write_text(json.dumps(_jsonable(meta), indent=2) + "\n")
+        return files
+
+
+def _figure(ncols=1, width=6.4, height=4.4):
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, ncols, figsize=(width * ncols if ncols > 1 else width, height), squeeze=False)
+    return fig, axes[0]
+
+
+# --- the figures ---------------------------------------------------------------------------------
+
+def fig_frequency_response(ctx):
+    name = "frequency_response"
+    beta, F0 = -0.48, 0.0104
+    curve = escapade.nayfeh_curve(beta, F0, F0)
+    folds_a = escapade.nayfeh_folds(beta, F0, F0)
+    # Path order: the - branch by growing amplitude (low, then the saddle beyond the jump-up fold),
+    # then the + branch back down (high). Unstable: the - branch above the jump-up fold's amplitude.
+    minus = np.flatnonzero(curve["sign"] < 0)
+    plus = np.flatnonzero(curve["sign"] > 0)
+    minus = minus[np.argsort(curve["amplitude"][minus])]
+    plus = plus[np.argsort(-curve["amplitude"][plus])]
+    om = np.r_[curve["omega"][minus], curve["omega"][plus]]
+    am = np.r_[curve["amplitude"][minus], curve["amplitude"][plus]]
+    a_up = folds_a["amplitude"][np.argmax(folds_a["omega"])]
+    stable_a = np.r_[curve["amplitude"][minus] <= a_up, np.ones(len(plus), bool)]
+
+    fr = escapade.frequency_response(model(), omega_min=0.75, omega_max=1.05, f_n=F_N, max_step=0.005)
+    stable_n = np.array([s == "stable" for s in fr["stability"]])
+    branch = np.array(fr["branch"])
+    folds_n = {f["name"]: f for f in fr["folds"]}
+    high = branch == "high"
+
+    fig, (ax1, ax2) = _figure(2, width=5.6)
+    window = (om > 0.75) & (om < 1.05)
+    plot.frequency_response(ax1, om[window], am[window], stable_a[window],
+                            folds=[("jump-down", folds_a["omega"][0], folds_a["amplitude"][0]),
+                                   ("jump-up", folds_a["omega"][1], folds_a["amplitude"][1])],
+                            label="Nayfeh, first order", colour="#1f77b4")
+    ax1.set_ylabel(r"nondimensional amplitude $A = a / a_p$")
+    ax1.set_title(r"(a) analytic approximation: $\beta = -0.48$, $\hat F_0 = \eta = 0.0104$", fontsize=9)
+    plot.frequency_response(ax2, fr["omega"], fr["amplitude"], stable_n,
+                            folds=[(n, f["omega"], f["amplitude"]) for n, f in sorted(folds_n.items())],
+                            label="continuation", colour="k")
+    ax2.set_title(r"(b) numerical continuation: $\beta = -0.48$, $F = 0.007$, $\eta = 0.009$", fontsize=9)
+    for ax in (ax1, ax2):
+        ax.set_xlim(0.75, 1.05)
+        ax.set_ylim(bottom=0)
+        ax.legend(fontsize=8, loc="upper right")
+        plot.hz_axis(ax)
+    ax1.set_ylim(0, 1.3)
+    ax2.set_ylim(0, 1.3 * fr["amplitude"].max())
+    fig.tight_layout()
+
+    numbers = {
+        "continued jump-down Omega": folds_n["jump-down"]["omega"],
+        "continued jump-up Omega": folds_n["jump-up"]["omega"],
+        "continued jump-down f (Hz)": folds_n["jump-down"]["f_hz"],
+        "continued jump-up f (Hz)": folds_n["jump-up"]["f_hz"],
+        "lowest Omega of the stable high branch": float(fr["omega"][high & stable_n].min()),
+        "Nayfeh jump-down Omega": float(folds_a["omega"][0]),
+        "Nayfeh jump-up Omega": float(folds_a["omega"][1]),
+    }
+    arrays = dict(analytic_omega=om, analytic_amplitude=am, analytic_stable=stable_a, analytic_fold_omega=folds_a["omega"],
+                  analytic_fold_amplitude=folds_a["amplitude"], omega=fr["omega"], amplitude=fr["amplitude"],
+                  stable=stable_n, branch=branch.astype("U8"),
+                  fold_names=np.array(sorted(folds_n), dtype="U16"),
+                  fold_omega=np.array([folds_n[n]["omega"] for n in sorted(folds_n)]),
+                  fold_amplitude=np.array([folds_n[n]["amplitude"] for n in sorted(folds_n)]))
+    settings = dict(analytic=dict(beta=beta, F0=F0, eta=F0),
+                    continuation=dict(model=PAPER, omega_min=0.75, omega_max=1.05, max_step=0.005,
+                                      steps_per_period=1024, scheme="RK4 with variational equations, 1024 steps"))
+    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
+    return Record(name, "Frequency response", "First-harmonic amplitude against Omega: (a) Nayfeh's analytic curve, "
+                  "(b) the continued period-1 orbits, stable solid, unstable dashed, folds marked.", settings, numbers, files)
+
+
+def _basin_panel(ax, Omega, n, title):
+    m = model(Omega)
+    b = escapade.basins(m, nx=n, nv=n, progress=False)
+    saddle = escapade.attractors(m)["saddle"]["section_point"]
+    handles = plot.basins(ax, b["labels"], b["x"], b["v"], b["legend"],
+                          [(a["name"], a["section_point"]) for a in b["attractors"]], saddle=saddle, title=title)
+    return b, saddle, handles
+
+
+def fig_basins_18hz(ctx):
+    name = "basins_18hz"
+    n = ctx.size["basin_grid"]
+    fig, (ax,) = _figure(1, width=6.0, height=5.2)
+    b, saddle, handles = _basin_panel(ax, 0.9, n, r"Basins at $\Omega = 0.9$ (18 Hz), phase-0 section")
+    ax.legend(handles=handles, fontsize=8, loc="upper right", framealpha=0.9)
+    fig.tight_layout()
+    shares = dict(zip(b["legend"], b["fractions"].tolist()))
+    numbers = {f"{k} fraction": v for k, v in shares.items()}
+    settings = dict(Omega=0.9, grid=[n, n], box=[-1.5, 1.5, -1.5, 1.5], max_periods=3000, steps_per_period=128,
+                    scheme="fixed-step RK4, 128 steps per period")
+    arrays = dict(labels=b["labels"], x=b["x"], v=b["v"], legend=np.array(b["legend"], dtype="U16"),
+                  attractor_points=np.array([a["section_point"] for a in b["attractors"]]),
+                  attractor_names=np.array([a["name"] for a in b["attractors"]], dtype="U16"), saddle=saddle)
+    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
+    return Record(name, "Basins of attraction at 18 Hz", "Phase-0 section: high basin red, low green, diverged blue; "
+                  "high attractor circle, low square, saddle cross.", settings, numbers, files)
+
+
+def fig_basins_frequencies(ctx):
+    name = "basins_frequencies"
+    n = ctx.size["basin_grid"]
+    freqs = ctx.size["frequencies_hz"]
+    fig, axes = _figure(len(freqs), width=3.6, height=3.9)
+    arrays, numbers = {}, {}
+    for ax, f in zip(axes, freqs):
+        b, saddle, handles = _basin_panel(ax, f / F_N, n, f"$f$ = {f:g} Hz ($\\Omega$ = {f / F_N:g})")
+        key = f"{f:g}Hz".replace(".", "p")
+        arrays[f"labels_{key}"] = b["labels"]
+        arrays[f"attractors_{key}"] = np.array([a["section_point"] for a in b["attractors"]])
+        numbers[f"high fraction at {f:g} Hz"] = float(b["fractions"][b["legend"].index("high")])
+    arrays.update(x=b["x"], v=b["v"], frequencies_hz=np.array(freqs), legend=np.array(b["legend"], dtype="U16"))
+    for ax in axes[1:]:
+        ax.set_ylabel("")
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, bbox_to_anchor=(0.5, -0.06))
+    fig.tight_layout()
+    settings = dict(frequencies_hz=freqs, grid=[n, n], box=[-1.5, 1.5, -1.5, 1.5], max_periods=3000,
+                    steps_per_period=128)
+    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
+    return Record(name, "Basins of attraction at 17.5, 18, 18.5 and 19 Hz",
+                  "The high basin (red) grows with the forcing frequency.", settings, numbers, files)
+
+
+def fig_trial(ctx):
+    name = "trial_norm"
+    s = ctx.size
+    sigma, m = s["trial_sigma"], model()
+    run = ctx.ensemble(0.9, sigma) if sigma in s["sigmas"] else None
+    # The first trial that escapes; its replay draws the same noise as in the ensemble.
+    trial = int(np.flatnonzero(run["outcome"] == 0)[0]) if run is not None else 0
+    seen = escapade.replay_trial(m, sigma, trial, periods=s["periods"], dt=s["dt"], seed=SEED)
+    escape = int(seen["periods"])
+    # The same trial again with a capture ball too small to hit: its path past the escape, to
+    # show it settled on the low attractor (the noise does not depend on the detector).
+    after = escapade.replay_trial(m, sigma, trial, periods=min(s["periods"], escape + max(200, escape // 2)), dt=s["dt"],
+                                  seed=SEED, capture_radius=1e-12)
+    pts = after["section_points"]
+    periods = np.arange(1, len(pts) + 1)
+    norm = np.hypot(pts[:, 0], pts[:, 1])
+    a = escapade.attractors(m)
+    hn, ln = (float(np.hypot(*a[k]["section_point"])) for k in ("high", "low"))
+    fig, (ax,) = _figure(1, width=7.0, height=4.0)
+    plot.trial_norm(ax, periods, norm, escape, hn, ln)
+    ax.set_title(f"One Euler-Maruyama trial (trial {trial}), $\\sigma$ = {sigma:g}, $\\Omega$ = 0.9", fontsize=10)
+    ax.legend(fontsize=8, loc="upper right")
+    fig.tight_layout()
+    numbers = {"trial": trial, "escape period": escape, "high attractor norm": hn, "low attractor norm": ln}
+    settings = dict(Omega=0.9, sigma=sigma, trial=trial, dt=s["dt"], seed=SEED)
+    files = ctx.save(name, fig, dict(periods=periods, norm=norm, section_points=pts, escape_period=escape),
+                     dict(ctx.base_settings(), figure=settings, numbers=numbers))
+    return Record(name, "One trial: norm of the section point", "Euclidean norm of the phase-0 section point "
+                  "after every period; the escape (the section point enters the low attractor's capture ball) dashed.",
+                  settings, numbers, files)
+
+
+def _sigma_runs(ctx):
+    return [(sg, ctx.ensemble(0.9, sg)) for sg in ctx.size["sigmas"]]
+
+
+def _quantiles(runs):
+    med = [r["statistics"]["median"] for _, r in runs]
+    return (np.array([q["value"] for q in med]), np.array([q["lower"] for q in med]),
+            np.array([q["upper"] for q in med]))
+
+
+def fig_median_sigma(ctx):
+    name = "escape_vs_sigma"
+    runs = _sigma_runs(ctx)
+    s = ctx.size
+    sig = np.array([x for x, _ in runs])
+    value, lower, upper = _quantiles(runs)
+    fig, (ax1, ax2) = _figure(2, width=5.4)
+    plot.medians(ax1, sig, value, lower, upper, s["periods"], r"noise intensity $\sigma$")
+    ax1.set_title(f"(a) median escape time, $\\Omega$ = 0.9, {s['trials']} trials each", fontsize=9)
+    ax1.legend(fontsize=8)
+    groups = [dict(periods=r["periods"][r["outcome"] == 0].tolist() + [s["periods"]] * int((r["outcome"] != 0).sum()),
+                   escaped_fraction=float(np.mean(r["outcome"] == 0))) for _, r in runs]
+    plot.escape_boxes(ax2, [dict(periods=np.array(g["periods"]), escaped_fraction=g["escaped_fraction"]) for g in groups],
+                      [f"{x:g}" for x in sig], s["periods"], r"noise intensity $\sigma$")
+    ax2.set_title("(b) escape times (box 25-75%, whiskers 5-95%; % escaped on top)", fontsize=9)
+    fig.tight_layout()
+    numbers = {f"median at sigma={x:g}": (v if math.isfinite(v) else f"> {s['periods']}") for x, v in zip(sig, value)}
+    arrays = dict(sigma=sig, median=value, median_lower=lower, median_upper=upper,
+                  escaped=np.array([np.sum(r["outcome"] == 0) for _, r in runs]),
+                  **{f"periods_{i}": r["periods"] for i, (_, r) in enumerate(runs)},
+                  **{f"outcome_{i}": r["outcome"] for i, (_, r) in enumerate(runs)})
+    settings = dict(Omega=0.9, sigmas=s["sigmas"], trials=s["trials"], periods=s["periods"], dt=s["dt"], seed=SEED)
+    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
+    return Record(name, "Median escape time and escape times against sigma",
+                  "From the high attractor at Omega = 0.9; medians with Brookmeyer-Crowley 95% intervals; in the box "
+                  "plots a trial that did not escape counts at the horizon.", settings, numbers, files)
+
+
+def _survival_figure(ctx, name, runs, labels, title, settings, numbers_key, legend_title):
+    import matplotlib
+    colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.9, len(runs)))
+    fig, (ax,) = _figure(1, width=6.4, height=4.4)
+    curves = [r["statistics"]["survival_resampled"] for r in runs]
+    plot.survival(ax, curves, labels, colours)
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8, loc="best", title=legend_title, title_fontsize=8)
+    fig.tight_layout()
+    km_t = ctx.size["periods"] // 4
+    numbers = {}
+    for label, r in zip(labels, runs):
+        km = r["statistics"]["survival"]
+        i = np.searchsorted(km["time"], km_t, side="right") - 1
+        numbers[f"P_H({km_t}) at {numbers_key}={label}"] = float(km["survival"][i])
+    arrays = dict(time=curves[0]["time"], mean=np.array([c["mean"] for c in curves]),
+                  std_dev=np.array([c["std_dev"] for c in curves]), labels=np.array(labels, dtype="U16"))
+    for i, r in enumerate(runs):
+        km = r["statistics"]["survival"]
+        arrays[f"km_time_{i}"], arrays[f"km_survival_{i}"], arrays[f"km_std_error_{i}"] = \
+            km["time"], km["survival"], km["std_error"]
+    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
+    return numbers, files
+
+
+def fig_survival_sigma(ctx):
+    name = "survival_vs_sigma"
+    runs = _sigma_runs(ctx)
+    s = ctx.size
+    settings = dict(Omega=0.9, sigmas=s["sigmas"], trials=s["trials"], periods=s["periods"], dt=s["dt"], seed=SEED,
+                    bin_size=min(50, s["trials"]), draws=10)
+    numbers, files = _survival_figure(ctx, name, [r for _, r in runs], [f"{x:g}" for x, _ in runs],
+                                      r"$P_H(t)$ at $\Omega = 0.9$ (18 Hz) for several $\sigma$", settings, "sigma",
+                                      r"$\sigma$")
+    return Record(name, "Survival P_H(t) against time for several sigma",
+                  "The paper's estimate: bins of 50 trials drawn 10 times, mean and one standard deviation.",
+                  settings, numbers, files)
+
+
+def _frequency_runs(ctx):
+    s = ctx.size
+    return [(f, ctx.ensemble(f / F_N, s["frequency_sigma"])) for f in s["frequencies_hz"]]
+
+
+def fig_survival_frequency(ctx):
+    name = "survival_vs_frequency"
+    runs = _frequency_runs(ctx)
+    s = ctx.size
+    settings = dict(frequencies_hz=s["frequencies_hz"], sigma=s["frequency_sigma"], trials=s["trials"],
+                    periods=s["periods"], dt=s["dt"], seed=SEED, bin_size=min(50, s["trials"]), draws=10)
+    numbers, files = _survival_figure(ctx, name, [r for _, r in runs], [f"{f:g} Hz" for f, _ in runs],
+                                      f"$P_H(t)$ at $\\sigma$ = {s['frequency_sigma']:g} for several forcing frequencies",
+                                      settings, "f", "forcing frequency")
+    return Record(name, "Survival P_H(t) against time for several forcing frequencies",
+                  "As above, at fixed sigma.", settings, numbers, files)
+
+
+def fig_boxes_frequency(ctx):
+    name = "escape_vs_frequency"
+    runs = _frequency_runs(ctx)
+    s = ctx.size
+    fig, (ax,) = _figure(1, width=6.0, height=4.4)
+    groups = [dict(periods=np.where(r["outcome"] == 0, r["periods"], s["periods"]),
+                   escaped_fraction=float(np.mean(r["outcome"] == 0))) for _, r in runs]
+    plot.escape_boxes(ax, groups, [f"{f:g}" for f, _ in runs], s["periods"], "forcing frequency f (Hz)")
+    ax.set_title(f"Escape times from the high attractor, $\\sigma$ = {s['frequency_sigma']:g}", fontsize=10)
+    fig.tight_layout()
+    value, lower, upper = _quantiles(runs)
+    numbers = {f"median at {f:g} Hz": (v if math.isfinite(v) else f"> {s['periods']}")
+               for (f, _), v in zip(runs, value)}
+    arrays = dict(frequencies_hz=np.array([f for f, _ in runs]), median=value, median_lower=lower, median_upper=upper,
+                  **{f"periods_{i}": r["periods"] for i, (_, r) in enumerate(runs)},
+                  **{f"outcome_{i}": r["outcome"] for i, (_, r) in enumerate(runs)})
+    settings = dict(frequencies_hz=s["frequencies_hz"], sigma=s["frequency_sigma"], trials=s["trials"],
+                    periods=s["periods"], dt=s["dt"], seed=SEED)
+    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
+    return Record(name, "Escape times against the forcing frequency",
+                  "Box 25-75%, whiskers 5-95%; a trial that did not escape counts at the horizon; % escaped on top.",
+                  settings, numbers, files)
+
+
+def fig_log_rate(ctx):
+    name = "log_rate_vs_inverse_sigma2"
+    runs = _sigma_runs(ctx)
+    s = ctx.size
+    sig = np.array([x for x, _ in runs])
+    rates = [r["statistics"]["rate"] for _, r in runs]
+    rate, lo, hi = (np.array([q[k] for q in rates]) for k in ("rate", "lower", "upper"))
+    fit = barrier_fit(sig, rate, lo, hi)
+    import matplotlib
+    colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.9, len(runs)))
+    fig, (ax1, ax2) = _figure(2, width=5.4)
+    # lambda(sigma, t) = -log P(t) / t from the Kaplan-Meier curve: it levels off at the rate.
+    for (x, r), c in zip(runs, colours):
+        km = r["statistics"]["survival"]
+        t, p = np.asarray(km["time"][1:]), np.asarray(km["survival"][1:])
+        ok = p > 0
+        ax1.plot(t[ok], -np.log(p[ok]) / t[ok], color=c, label=f"$\\sigma$ = {x:g}")
+    ax1.set_yscale("log")
+    ax1.set_xlabel("time t (forcing periods)")
+    ax1.set_ylabel(r"$\lambda(\sigma, t) = -\log P_H(t)\,/\,t$ (per period)")
+    ax1.set_title("(a) escape rate estimate against time", fontsize=9)
+    ax1.legend(fontsize=7)
+    ok = rate > 0
+    plot.log_rate(ax2, sig[ok], rate[ok], lo[ok], hi[ok], fit)
+    ax2.set_title(r"(b) $\log\lambda$ against $1/\sigma^2$: the slope is $-U$", fontsize=9)
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    numbers = {"U (fit)": fit["barrier"], "U 95% low": fit["barrier_low"], "U 95% high": fit["barrier_high"],
+               "log C": fit["log_prefactor"], "U paper (Monte Carlo fit)": 4.2e-5}
+    numbers.update({f"rate at sigma={x:g} (per period)": float(v) for x, v in zip(sig, rate)})
+    arrays = dict(sigma=sig, rate=rate, rate_lower=lo, rate_upper=hi,
+                  events=np.array([q["events"] for q in rates]), tail_start=np.array([q["tail_start"] for q in rates]))
+    settings = dict(Omega=0.9, sigmas=s["sigmas"], trials=s["trials"], periods=s["periods"], dt=s["dt"], seed=SEED,
+                    rate="exponential tail after three relaxation times, exact Poisson 95% interval",
+                    fit="weighted least squares on log lambda" if not hasattr(escapade, "barrier_fit")
+                    else "escapade.barrier_fit")
+    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers, fit=fit))
+    return Record(name, "Quasipotential from the escape rates",
+                  "log lambda = -U/sigma^2 + log C fitted across sigma; U is the barrier high -> low.",
+                  settings, numbers, files)
+
+
+# Figure name (its files' stem) -> the function that makes it. The quasipotential figures (most
+# probable escape paths; U against frequency) go here too.
+FIGURES = {
+    "frequency_response": fig_frequency_response,
+    "basins_18hz": fig_basins_18hz,
+    "basins_frequencies": fig_basins_frequencies,
+    "trial_norm": fig_trial,
+    "escape_vs_sigma": fig_median_sigma,
+    "survival_vs_sigma": fig_survival_sigma,
+    "survival_vs_frequency": fig_survival_frequency,
+    "escape_vs_frequency": fig_boxes_frequency,
+    "log_rate_vs_inverse_sigma2": fig_log_rate,
+}
+
+
+def _fmt(v):
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    return str(v)
+
+
+def write_report(out, records, ctx, seconds):
+    lines = [f"# escapade {escapade.__version__}: the paper's simulation figures", "",
+             f"Sizes: `{ctx.size_name}` ({ctx.size['trials']} trials per point, {ctx.size['periods']} periods, "
+             f"dt = {ctx.size['dt']:g}, seed {SEED}); made in {seconds:.0f} s. Model: x'' + {PAPER['eta']} x' + x "
+             f"{PAPER['beta']:+} x^3 = {PAPER['F']} cos(Omega t) + sigma xi, f = Omega x {F_N:g} Hz. "
+             "Monte Carlo: explicit Euler-Maruyama, Philox noise; an escape is the first phase-0 section point "
+             "inside the low attractor's capture ball.", ""]
+    for r in records:
+        lines += [f"## {r.title}", "", r.description, "", "Files: " + ", ".join(f"`{f}`" for f in r.files), "",
+                  "Settings: `" + json.dumps(_jsonable(r.settings)) + "`", "", "| key number | value |", "| --- | --- |"]
+        lines += [f"| {k} | {_fmt(v)} |" for k, v in r.numbers.items()]
+        lines.append("")
+    (pathlib.Path(out) / "report.md").write_text("\n".join(lines))
+
+
+def reproduce(out, quick=False, only=None, progress=None):
+    """Makes the figures (all, or those named in `only`) in `out`; returns their Records."""
+    import matplotlib
+    matplotlib.use("Agg")  # headless: files only
+    ctx = Context(out, "quick" if quick else "paper", progress)
+    figures = [f for name, f in FIGURES.items() if not only or name in only]
+    show = sys.stderr.isatty() if progress is None else progress
+    if show:
+        try:
+            from tqdm.auto import tqdm
+            ctx.overall = tqdm(total=ctx.planned_trial_periods(), desc="Monte Carlo", unit="trial-period",
+                               unit_scale=True, dynamic_ncols=True)
+        except ImportError:
+            pass
+    t0 = time.perf_counter()
+    records = []
+    try:
+        for f in figures:
+            t = time.perf_counter()
+            rec = f(ctx)
+            assert rec.name in FIGURES and FIGURES[rec.name] is f  # one name for the files and --only
+            rec.numbers["seconds"] = round(time.perf_counter() - t, 2)
+            records.append(rec)
+            print(f"reproduce: {rec.name} ({rec.numbers['seconds']:.1f} s)", file=sys.stderr, flush=True)
+    finally:
+        if ctx.overall is not None:
+            ctx.overall.close()
+    write_report(out, records, ctx, time.perf_counter() - t0)
+    return records
+
+
+def main(argv=None):
+    import argparse
+    p = argparse.ArgumentParser(prog="python -m escapade reproduce",
+                                description="Make the paper's simulation figures (PNG, PDF, data, report.md).")
+    p.add_argument("--out", required=True, help="output folder (created)")
+    p.add_argument("--quick", action="store_true", help="reduced sizes: a few minutes on two cores")
+    p.add_argument("--only", nargs="+", metavar="FIGURE",
+                   choices=list(FIGURES), help="make only these figures")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    a = p.parse_args(argv)
+    os.makedirs(a.out, exist_ok=True)
+    records = reproduce(a.out, quick=a.quick, only=a.only, progress=False if a.no_progress else None)
+    print(f"wrote {len(records)} figures and report.md to {a.out}")
+    return 0

@@ -1,0 +1,129 @@
+"""`python -m escapade reproduce --quick`, headless: every figure and its data are written, and the
+data show what the paper's figures show. Tolerances come from the data's own sampling errors
+(Kaplan-Meier's Greenwood errors, the medians' and rates' 95% intervals)."""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import escapade
+from escapade import reproduce
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def out(tmp_path_factory):
+    d = tmp_path_factory.mktemp("figures")
+    env = dict(os.environ, MPLBACKEND="", DISPLAY="")  # no display: the command must choose Agg itself
+    r = subprocess.run([sys.executable, "-m", "escapade", "reproduce", "--quick", "--out", str(d), "--no-progress"],
+                       capture_output=True, text=True, timeout=600, env=env, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    return d
+
+
+def data(out, name):
+    return np.load(out / f"{name}.npz"), json.loads((out / f"{name}.json").read_text())
+
+
+def test_every_figure_and_its_data_are_written(out):
+    report = (out / "report.md").read_text()
+    listed = [line for line in report.splitlines() if line.startswith("Files: ")]
+    assert len(listed) == len(reproduce.FIGURES) >= 9
+    for name in reproduce.FIGURES:
+        png = (out / f"{name}.png").read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000, name
+        assert (out / f"{name}.pdf").read_bytes()[:5] == b"%PDF-", name
+        meta = json.loads((out / f"{name}.json").read_text())
+        assert meta["version"] == escapade.__version__ and meta["seed"] == reproduce.SEED and "scheme" in meta
+        assert meta["model"] == reproduce.PAPER and meta["size"] == "quick"
+        assert f"`{name}.png`" in report
+
+
+def test_the_high_branch_folds_at_the_jump_down_frequency(out):
+    d, meta = data(out, "frequency_response")
+    high = (d["branch"] == "high") & d["stable"]
+    fold = dict(zip(d["fold_names"], d["fold_omega"]))
+    # The continuation's step (max 0.005) bounds how far its last high point can sit from the fold.
+    assert d["omega"][high].min() == pytest.approx(fold["jump-down"], abs=1e-6)
+    # The paper's measured bistable range starts at about 16.60 Hz (0.1 Hz steps in its sweep).
+    assert fold["jump-down"] * 20 == pytest.approx(16.60, abs=0.1)
+    assert fold["jump-up"] * 20 == pytest.approx(19.6, abs=0.15)
+    # Nayfeh's curve: its largest amplitude A = 1 is its jump-down fold (the paper's construction).
+    top = np.argmax(d["analytic_amplitude"])
+    assert d["analytic_amplitude"][top] == pytest.approx(1.0, abs=1e-3)
+    assert d["analytic_omega"][top] == pytest.approx(d["analytic_fold_omega"][0], abs=2e-3)
+    # Unstable points lie between the folds, on both curves.
+    assert np.all((d["omega"][~d["stable"]] >= fold["jump-down"] - 1e-9) & (d["omega"][~d["stable"]] <= fold["jump-up"] + 1e-9))
+
+
+def test_survival_decreases_with_sigma(out):
+    d, meta = data(out, "survival_vs_sigma")
+    sigmas = meta["figure"]["sigmas"]
+    assert sigmas == sorted(sigmas)
+    horizon = meta["figure"]["periods"]
+    for t in (horizon // 4, horizon // 2):
+        s, se = [], []
+        for i in range(len(sigmas)):
+            time, surv, err = d[f"km_time_{i}"], d[f"km_survival_{i}"], d[f"km_std_error_{i}"]
+            j = np.searchsorted(time, t, side="right") - 1
+            s.append(surv[j])
+            se.append(err[j])
+        s, se = np.array(s), np.array(se)
+        # Each step up in sigma: no increase beyond two standard errors; over the whole range, a
+        # fall of more than three.
+        assert np.all(np.diff(s) < 2 * np.hypot(se[1:], se[:-1])), (t, s)
+        assert s[0] - s[-1] > 3 * np.hypot(se[0], se[-1]), (t, s)
+    # The paper's resampled curves, averaged over time, fall with sigma too.
+    assert np.all(np.diff(d["mean"].mean(axis=1)) < 0)
+
+
+def test_the_median_escape_falls_as_sigma_grows(out):
+    d, meta = data(out, "escape_vs_sigma")
+    median, lower, upper = d["median"], d["median_lower"], d["median_upper"]
+    assert np.all(np.isfinite(median))
+    assert np.all(np.diff(median) < 0)
+    assert upper[-1] < lower[0]  # the extremes' 95% intervals do not overlap
+
+
+def test_the_barrier_fit_agrees_with_the_paper(out):
+    d, meta = data(out, "log_rate_vs_inverse_sigma2")
+    fit = meta["fit"]
+    assert np.all(np.diff(d["rate"]) > 0)
+    assert fit["barrier_low"] < fit["barrier"] < fit["barrier_high"]
+    # The paper's Monte Carlo fit, U = 4.2e-5 (and 4.21e-5 by minimum action), within our 95% interval.
+    assert fit["barrier_low"] < 4.2e-5 < fit["barrier_high"]
+
+
+def test_the_barrier_fit_recovers_a_known_line():
+    """Rates exactly on log lambda = -U / sigma^2 + log C, with intervals of any width: U and C back."""
+    sigma = np.array([0.003, 0.0035, 0.004, 0.0045])
+    rate = np.exp(-4e-5 / sigma**2 + np.log(0.5))
+    fit = reproduce.fit_barrier_wls(sigma, rate, rate / np.array([1.5, 2, 1.2, 3]), rate * np.array([1.5, 2, 1.2, 3]))
+    assert fit["barrier"] == pytest.approx(4e-5, rel=1e-9)
+    assert fit["log_prefactor"] == pytest.approx(np.log(0.5), rel=1e-9)
+
+
+def test_escapes_slow_down_and_the_high_basin_grows_with_frequency(out):
+    d, meta = data(out, "escape_vs_frequency")
+    escaped = [np.mean(d[f"outcome_{i}"] == 0) for i in range(len(d["frequencies_hz"]))]
+    assert np.all(np.diff(escaped) <= 0) and escaped[0] > 0.9 and escaped[-1] < 0.5
+    b, _ = data(out, "basins_frequencies")
+    legend = list(b["legend"])
+    high = [np.mean(b[f"labels_{f:g}Hz".replace(".", "p")] == legend.index("high")) for f in b["frequencies_hz"]]
+    assert np.all(np.diff(high) > 0)
+
+
+def test_the_trial_figure_is_the_ensembles_trial(out):
+    d, meta = data(out, "trial_norm")
+    runs, rmeta = data(out, "escape_vs_sigma")
+    i = rmeta["figure"]["sigmas"].index(meta["figure"]["sigma"])
+    assert d["escape_period"] == runs[f"periods_{i}"][meta["figure"]["trial"]]
+    # Before the escape it stays near the high attractor's norm, at the end near the low one's.
+    hn, ln = meta["numbers"]["high attractor norm"], meta["numbers"]["low attractor norm"]
+    assert abs(np.median(d["norm"][: d["escape_period"] // 2]) - hn) < 0.1
+    assert abs(np.median(d["norm"][-50:]) - ln) < 0.1
