@@ -391,7 +391,8 @@ PYBIND11_MODULE(_core, m) {
         ShootingOptions opt;
         opt.steps_per_period = steps_per_period;
         py::list out;
-        for (const PeriodicOrbit& o : find_period_one_orbits(model, opt)) out.append(orbit_dict(o));
+        for (const PeriodicOrbit& o : watched([&] { return find_period_one_orbits(model, opt); }, Watch{}, py::none()))
+          out.append(orbit_dict(o));
         return out;
       },
       py::arg("model"), py::arg("steps_per_period") = 2048,
@@ -414,7 +415,9 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "attractors",
       [](const Duffing& model, const std::string& start, double capture_radius) {
-        return problem_dict(make_escape_problem(model, parse_start(start), capture_radius));
+        const StartAttractor from = parse_start(start);
+        return problem_dict(
+            watched([&] { return make_escape_problem(model, from, capture_radius); }, Watch{}, py::none()));
       },
       py::arg("model"), py::arg("start") = "high", py::arg("capture_radius") = 0.0,
       "The high and low attractors, the saddle, and the destination's capture ball; ValueError without bistability.");
@@ -624,7 +627,8 @@ PYBIND11_MODULE(_core, m) {
       "continued_orbits",
       [](const Duffing& model) {
         py::list out;
-        for (const PeriodicOrbit& o : continued_orbits(model)) out.append(orbit_dict(o));
+        for (const PeriodicOrbit& o : watched([&] { return continued_orbits(model); }, Watch{}, py::none()))
+          out.append(orbit_dict(o));
         return out;
       },
       py::arg("model"), "Every period-1 orbit at model.Omega, located on the continued curve (robust near folds).");

@@ -179,3 +179,21 @@ def test_every_public_function_has_a_docstring():
     for n in functions:
         doc = inspect.getdoc(getattr(escapade, n)) or ""
         assert len(doc) > 30, n
+
+
+@pytest.mark.parametrize("call", [
+    lambda m: escapade.attractors(m),
+    lambda m: escapade.basins(m, nx=301, nv=301),
+    lambda m: escapade.frequency_response(m),
+], ids=["attractors", "basins", "frequency_response"])
+def test_other_runs_release_the_gil(paper_model, call):
+    ticks = []
+    worker = threading.Thread(target=call, args=(paper_model,))
+    t0 = time.perf_counter()
+    worker.start()
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
+        time.sleep(0.005)
+    worker.join()
+    # The main thread ran Python all along: a tick at least every 50 ms on average.
+    assert len(ticks) >= (time.perf_counter() - t0) / 0.05
