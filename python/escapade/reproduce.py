@@ -116,6 +116,7 @@ class Context:
         self.ensembles = {}
         self.overall = None  # the bar over all planned trial-periods, with the time left
         self.overall_done = 0
+        self.started = time.perf_counter()
 
     def base_settings(self):
         return dict(model=PAPER, f_n=F_N, size=self.size_name, seed=SEED, version=escapade.__version__,
@@ -138,12 +139,22 @@ class Context:
             run["wall_seconds"] = time.perf_counter() - t0
             self.overall_done += s["trials"] * s["periods"]
             self.ensembles[key] = run
+            if self.overall is None and self.progress is not False:
+                # no bar (not a terminal): a line per ensemble, with the time left by the share of
+                # planned trial-periods done (an upper bound: escapes end trials early)
+                spent = time.perf_counter() - self.started
+                left = spent * (self.planned_trial_periods() / self.overall_done - 1)
+                print(f"reproduce: Monte Carlo Omega={Omega:g} sigma={sigma:g} in {run['wall_seconds']:.1f} s; "
+                      f"{len(self.ensembles)} of {self.planned_points()} points, at most ~{left:.0f} s left",
+                      file=sys.stderr, flush=True)
         return self.ensembles[key]
 
-    def planned_trial_periods(self):
+    def planned_points(self):
         s = self.size
-        points = {(0.9, x) for x in s["sigmas"]} | {(f / F_N, s["frequency_sigma"]) for f in s["frequencies_hz"]}
-        return len(points) * s["trials"] * s["periods"]
+        return len({(0.9, x) for x in s["sigmas"]} | {(f / F_N, s["frequency_sigma"]) for f in s["frequencies_hz"]})
+
+    def planned_trial_periods(self):
+        return self.planned_points() * self.size["trials"] * self.size["periods"]
 
     def save(self, name, fig, arrays, meta):
         """NAME.png, NAME.pdf, NAME.npz, NAME.json; returns the file names."""
@@ -305,7 +316,7 @@ def fig_trial(ctx):
     fig, (ax,) = _figure(1, width=7.0, height=4.0)
     plot.trial_norm(ax, periods, norm, escape, hn, ln)
     ax.set_title(f"One Euler-Maruyama trial (trial {trial}), $\\sigma$ = {sigma:g}, $\\Omega$ = 0.9", fontsize=10)
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=8, loc="center left")  # below the high attractor, before the escape: empty
     fig.tight_layout()
     numbers = {"trial": trial, "escape period": escape, "high attractor norm": hn, "low attractor norm": ln}
     settings = dict(Omega=0.9, sigma=sigma, trial=trial, dt=s["dt"], seed=SEED)
@@ -452,10 +463,13 @@ def fig_log_rate(ctx):
         t, p = np.asarray(km["time"][1:]), np.asarray(km["survival"][1:])
         ok = p > 0
         ax1.plot(t[ok], -np.log(p[ok]) / t[ok], color=c, label=f"$\\sigma$ = {x:g}")
+        rate_x = r["statistics"]["rate"]
+        if rate_x["rate"] > 0:
+            ax1.plot([rate_x["tail_start"], s["periods"]], [rate_x["rate"]] * 2, ":", color=c, lw=1.2)
     ax1.set_yscale("log")
     ax1.set_xlabel("time t (forcing periods)")
     ax1.set_ylabel(r"$\lambda(\sigma, t) = -\log P_H(t)\,/\,t$ (per period)")
-    ax1.set_title("(a) escape rate estimate against time", fontsize=9)
+    ax1.set_title("(a) escape rate estimate against time; dotted: the tail's rate", fontsize=9)
     ax1.legend(fontsize=7)
     ok = rate > 0
     plot.log_rate(ax2, sig[ok], rate[ok], lo[ok], hi[ok], fit)
@@ -502,7 +516,7 @@ def write_report(out, records, ctx, seconds):
     lines = [f"# escapade {escapade.__version__}: the paper's simulation figures", "",
              f"Sizes: `{ctx.size_name}` ({ctx.size['trials']} trials per point, {ctx.size['periods']} periods, "
              f"dt = {ctx.size['dt']:g}, seed {SEED}); made in {seconds:.0f} s. Model: x'' + {PAPER['eta']} x' + x "
-             f"{PAPER['beta']:+} x^3 = {PAPER['F']} cos(Omega t) + sigma xi, f = Omega x {F_N:g} Hz. "
+             f"- {-PAPER['beta']} x^3 = {PAPER['F']} cos(Omega t) + sigma xi, f = Omega x {F_N:g} Hz. "
              "Monte Carlo: explicit Euler-Maruyama, Philox noise; an escape is the first phase-0 section point "
              "inside the low attractor's capture ball.", ""]
     for r in records:
@@ -529,7 +543,7 @@ def reproduce(out, quick=False, only=None, progress=None):
             pass
     t0 = time.perf_counter()
     records = []
-    try:
+    try:  # on Ctrl-C (KeyboardInterrupt from the run in progress) the report lists what was made
         for f in figures:
             t = time.perf_counter()
             rec = f(ctx)
@@ -540,7 +554,7 @@ def reproduce(out, quick=False, only=None, progress=None):
     finally:
         if ctx.overall is not None:
             ctx.overall.close()
-    write_report(out, records, ctx, time.perf_counter() - t0)
+        write_report(out, records, ctx, time.perf_counter() - t0)
     return records
 
 
@@ -555,6 +569,10 @@ def main(argv=None):
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     a = p.parse_args(argv)
     os.makedirs(a.out, exist_ok=True)
-    records = reproduce(a.out, quick=a.quick, only=a.only, progress=False if a.no_progress else None)
+    try:
+        records = reproduce(a.out, quick=a.quick, only=a.only, progress=False if a.no_progress else None)
+    except KeyboardInterrupt:
+        print("reproduce: interrupted; report.md lists the figures made", file=sys.stderr)
+        return 130
     print(f"wrote {len(records)} figures and report.md to {a.out}")
     return 0
