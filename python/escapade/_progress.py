@@ -32,5 +32,10 @@ def progress_callback(progress, description: str, unit: str):
 
     try:
         yield update
+        # done can stop short of total (a trial that ends counts the rest of its horizon only at
+        # the next section crossing); a finished run is complete
+        if bar.total:
+            bar.n = bar.total
+            bar.refresh()
     finally:
         bar.close()

@@ -116,7 +116,7 @@ class Context:
         self.ensembles = {}
         self.overall = None  # the bar over all planned trial-periods, with the time left
         self.overall_done = 0
-        self.started = time.perf_counter()
+        self.mc_work, self.mc_seconds = 0, 0.0  # trial-periods integrated, and their time
 
     def base_settings(self):
         return dict(model=PAPER, f_n=F_N, size=self.size_name, seed=SEED, version=escapade.__version__,
@@ -139,11 +139,12 @@ class Context:
             run["wall_seconds"] = time.perf_counter() - t0
             self.overall_done += s["trials"] * s["periods"]
             self.ensembles[key] = run
+            self.mc_work += int(run["periods"].sum())
+            self.mc_seconds += run["wall_seconds"]
             if self.overall is None and self.progress is not False:
-                # no bar (not a terminal): a line per ensemble, with the time left by the share of
-                # planned trial-periods done (an upper bound: escapes end trials early)
-                spent = time.perf_counter() - self.started
-                left = spent * (self.planned_trial_periods() / self.overall_done - 1)
+                # no bar (not a terminal): a line per ensemble, with the time left if every trial
+                # still to run went to the horizon, at the speed so far (an upper bound)
+                left = (self.planned_trial_periods() - self.overall_done) * self.mc_seconds / max(self.mc_work, 1)
                 print(f"reproduce: Monte Carlo Omega={Omega:g} sigma={sigma:g} in {run['wall_seconds']:.1f} s; "
                       f"{len(self.ensembles)} of {self.planned_points()} points, at most ~{left:.0f} s left",
                       file=sys.stderr, flush=True)
