@@ -146,7 +146,7 @@ class Context:
                 # still to run went to the horizon, at the speed so far (an upper bound)
                 left = (self.planned_trial_periods() - self.overall_done) * self.mc_seconds / max(self.mc_work, 1)
                 print(f"reproduce: Monte Carlo Omega={Omega:g} sigma={sigma:g} in {run['wall_seconds']:.1f} s; "
-                      f"{len(self.ensembles)} of {self.planned_points()} points, at most ~{left:.0f} s left",
+                      f"{len(self.ensembles)} of {self.planned_points()} points; at most ~{left:.0f} s left at this speed",
                       file=sys.stderr, flush=True)
         return self.ensembles[key]
 
@@ -347,6 +347,8 @@ def fig_median_sigma(ctx):
     fig, (ax1, ax2) = _figure(2, width=5.4)
     plot.medians(ax1, sig, value, lower, upper, s["periods"], r"noise intensity $\sigma$")
     ax1.set_title(f"(a) median escape time, $\\Omega$ = 0.9, {s['trials']} trials each", fontsize=9)
+    from matplotlib.ticker import MaxNLocator
+    ax1.xaxis.set_major_locator(MaxNLocator(5))  # sigma's long decimals overlap at the default
     ax1.legend(fontsize=8)
     groups = [dict(periods=r["periods"][r["outcome"] == 0].tolist() + [s["periods"]] * int((r["outcome"] != 0).sum()),
                    escaped_fraction=float(np.mean(r["outcome"] == 0))) for _, r in runs]
@@ -468,10 +470,12 @@ def fig_log_rate(ctx):
         if rate_x["rate"] > 0:
             ax1.plot([rate_x["tail_start"], s["periods"]], [rate_x["rate"]] * 2, ":", color=c, lw=1.2)
     ax1.set_yscale("log")
+    low, high = ax1.get_ylim()
+    ax1.set_ylim(low / 8, high)  # room below the curves for the legend
     ax1.set_xlabel("time t (forcing periods)")
     ax1.set_ylabel(r"$\lambda(\sigma, t) = -\log P_H(t)\,/\,t$ (per period)")
     ax1.set_title("(a) escape rate estimate against time; dotted: the tail's rate", fontsize=9)
-    ax1.legend(fontsize=7)
+    ax1.legend(fontsize=7, ncol=2, loc="lower right")
     ok = rate > 0
     plot.log_rate(ax2, sig[ok], rate[ok], lo[ok], hi[ok], fit)
     ax2.set_title(r"(b) $\log\lambda$ against $1/\sigma^2$: the slope is $-U$", fontsize=9)
