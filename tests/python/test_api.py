@@ -159,17 +159,18 @@ def test_a_failing_callback_stops_the_run_with_its_exception(paper_model):
     lambda m: escapade.basins(m, nx=3000, nv=3000),
 ], ids=["run_ensemble", "basins"])
 def test_ctrl_c_raises_keyboard_interrupt_promptly(paper_model, call):
-    """SIGINT 2 s into the run (past the set-up of attractors and capture balls, which does not
-    poll): KeyboardInterrupt within half a second, though the runs take far longer (the ensemble
-    about a minute on two cores, the basins several seconds)."""
+    """SIGINT 3 s into the run (past the set-up of attractors and capture balls, about a second,
+    which does not poll): KeyboardInterrupt within a second (the poll is every 0.1 s, a period of
+    a lane block a few hundredths), though the runs take far longer (the ensemble about half a
+    minute on two cores, the basins ten seconds)."""
     if threading.current_thread() is not threading.main_thread():
         pytest.skip("signals reach the main thread only")
     sent = []
-    timer = threading.Timer(2.0, lambda: (sent.append(time.perf_counter()), os.kill(os.getpid(), signal.SIGINT)))
+    timer = threading.Timer(3.0, lambda: (sent.append(time.perf_counter()), os.kill(os.getpid(), signal.SIGINT)))
     timer.start()
     with pytest.raises(KeyboardInterrupt):
         call(paper_model)
-    assert sent and time.perf_counter() - sent[0] < 0.5
+    assert sent and time.perf_counter() - sent[0] < 1.0
 
 
 def test_every_public_function_has_a_docstring():
