@@ -142,3 +142,51 @@ def log_rate(ax, sigma, rate, lower, upper, fit):
             label=f"fit: $U$ = {fit['barrier']:.3g} [{fit['barrier_low']:.3g}, {fit['barrier_high']:.3g}]")
     ax.set_xlabel(r"$1/\sigma^2$")
     ax.set_ylabel(r"$\log\lambda$ ($\lambda$ per forcing period)")
+
+
+# Escapes out of the high attractor in red, out of the low one in blue, as in the paper's figure of
+# the quasipotential against frequency.
+DIRECTION_COLOURS = {"high_to_low": "#d62728", "low_to_high": "#1f77b4"}
+
+
+def escape_path(ax, path_section, relaxation_section, colour, title=None):
+    """A most probable escape path on the phase-0 Poincare section (one point per forcing period,
+    joined), from its start attractor to where it crosses the basin boundary (a star), then the
+    noise-free relaxation from there (grey, one trajectory per list entry). Draw the basins under it
+    first (basins())."""
+    for x, v in relaxation_section:
+        ax.plot(x, v, ".-", color="0.35", lw=0.5, ms=2, alpha=0.8)
+    x, v = path_section
+    ax.plot(x, v, ".-", color=colour, lw=0.9, ms=3, mec="k", mew=0.2, label="most probable escape path (once a period)")
+    ax.plot(x[-1:], v[-1:], "*", color="yellow", mec="k", ms=14, label="boundary crossing")
+    if title:
+        ax.set_title(title, fontsize=9)
+
+
+def control_and_action(ax, periods, u, action, colour):
+    """The control u(t) = v' - f along a path and, on a second axis, the action accumulated."""
+    ax.plot(periods, u, color=colour, lw=0.6)
+    ax.set_xlabel("time (forcing periods from launch)")
+    ax.set_ylabel("control u = v' - f (the optimal noise)")
+    twin = ax.twinx()
+    twin.plot(periods, action, color="k", lw=1.2)
+    twin.set_ylabel("action S(t), black")
+    twin.ticklabel_format(axis="y", style="sci", scilimits=(-2, 2))
+    return twin
+
+
+def quasipotential(ax, f_hz, high_to_low, low_to_high, folds_hz=(), marks=()):
+    """Both barriers against frequency on a log scale; folds as vertical lines; marks a list of
+    (f_hz, U, label, style) for single values beside the curves."""
+    ax.semilogy(f_hz, high_to_low, "o-", color=DIRECTION_COLOURS["high_to_low"], ms=4,
+                label="escape from the high attractor (high -> low)")
+    ax.semilogy(f_hz, low_to_high, "s-", color=DIRECTION_COLOURS["low_to_high"], ms=4,
+                label="escape from the low attractor (low -> high)")
+    for name, f in folds_hz:
+        ax.axvline(f, color="0.5", ls=":", lw=1)
+        ax.annotate(name, (f, 1), xycoords=("data", "axes fraction"), xytext=(3, -12), textcoords="offset points",
+                    fontsize=8, color="0.3")
+    for f, u, label, style in marks:
+        ax.plot([f], [u], style, ms=9, mfc="none", mew=1.5, label=label)
+    ax.set_xlabel("forcing frequency f (Hz)")
+    ax.set_ylabel("quasipotential barrier U")

@@ -58,34 +58,14 @@ def model(Omega=0.9):
     return escapade.Duffing(Omega=Omega, **PAPER)
 
 
-def fit_barrier_wls(sigma, rate, rate_low, rate_high, confidence=0.95):
-    """log lambda = -U / sigma^2 + log C by weighted least squares, each point weighted by the
-    width of its rate interval on the log scale (sd = (log hi - log lo) / (2 z)); points without
-    escapes (rate 0) carry no log and are left out. Returns barrier (U) with its interval,
-    log_prefactor and the sigma window used. Stands in for escapade.barrier_fit where that is
-    missing (same keys)."""
-    sigma, rate, lo, hi = map(lambda a: np.asarray(a, float), (sigma, rate, rate_low, rate_high))
+def barrier_fit(sigma, rate, rate_low, rate_high):
+    """escapade.barrier_fit over the points with escapes (a rate of 0 has no logarithm), weighted by
+    the width of each rate's interval on the log scale."""
+    sigma, rate, lo, hi = (np.asarray(a, float) for a in (sigma, rate, rate_low, rate_high))
     ok = (rate > 0) & (lo > 0) & np.isfinite(hi)
     if ok.sum() < 2:
         raise ValueError("the barrier fit needs at least two rates with escapes")
-    z = 1.959963984540054 if confidence == 0.95 else float(__import__("scipy.stats").stats.norm.ppf(0.5 + confidence / 2))
-    x, y = 1.0 / sigma[ok] ** 2, np.log(rate[ok])
-    sd = (np.log(hi[ok]) - np.log(lo[ok])) / (2 * z)
-    w = 1.0 / sd**2
-    design = np.column_stack([np.ones_like(x), -x])  # y = logC - U x
-    cov = np.linalg.inv(design.T @ (design * w[:, None]))
-    log_c, barrier = cov @ (design.T @ (w * y))
-    se = math.sqrt(cov[1, 1])
-    return dict(barrier=float(barrier), barrier_low=float(barrier - z * se), barrier_high=float(barrier + z * se),
-                log_prefactor=float(log_c), sigma=[float(sigma[ok].min()), float(sigma[ok].max())])
-
-
-def barrier_fit(sigma, rate, rate_low, rate_high):
-    """The library's fit when it has one, else the weighted least squares here."""
-    fit = getattr(escapade, "barrier_fit", None)
-    if fit is not None:
-        return fit(sigma, rate, rate_low, rate_high)
-    return fit_barrier_wls(sigma, rate, rate_low, rate_high)
+    return escapade.barrier_fit(sigma[ok], rate[ok], lo[ok], hi[ok])
 
 
 def _jsonable(x):
@@ -488,16 +468,148 @@ def fig_log_rate(ctx):
                   events=np.array([q["events"] for q in rates]), tail_start=np.array([q["tail_start"] for q in rates]))
     settings = dict(Omega=0.9, sigmas=s["sigmas"], trials=s["trials"], periods=s["periods"], dt=s["dt"], seed=SEED,
                     rate="exponential tail after three relaxation times, exact Poisson 95% interval",
-                    fit="weighted least squares on log lambda" if not hasattr(escapade, "barrier_fit")
-                    else "escapade.barrier_fit")
+                    fit="escapade.barrier_fit: weighted least squares on log lambda, weights from the rate intervals")
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers, fit=fit))
     return Record(name, "Quasipotential from the escape rates",
                   "log lambda = -U/sigma^2 + log C fitted across sigma; U is the barrier high -> low.",
                   settings, numbers, files)
 
 
-# Figure name (its files' stem) -> the function that makes it. The quasipotential figures (most
-# probable escape paths; U against frequency) go here too.
+def _orbit(m, point, periods=1.0, t0=0.0, samples=400):
+    """The noise-free flow from `point` at t0 over `periods` periods (scipy's DOP853: independent of
+    the library's integrators), as (x, v) arrays."""
+    from scipy.integrate import solve_ivp
+
+    def rhs(t, y):
+        return [y[1], m.F * np.cos(m.Omega * t) - m.eta * y[1] - m.alpha * y[0] - m.beta * y[0] ** 3]
+    span = (t0, t0 + periods * m.period)
+    sol = solve_ivp(rhs, span, list(point), method="DOP853", rtol=1e-10, atol=1e-12,
+                    t_eval=np.linspace(*span, int(samples * max(periods, 1))))
+    return sol.y[0], sol.y[1]
+
+
+def _quasipotential_settings():
+    return dict(convention="dv = f dt + sigma dW, S = 1/2 int (v' - f)^2 dt, rate ~ C exp(-U / sigma^2)",
+                shooting="action plot: RK4 characteristics (128 steps per period) from the periodic Lyapunov "
+                         "launch (level 1e-8), first crossing of the basin boundary, 24 x 8 scan + NLopt Sbplx from 4 seeds",
+                direct="x-only action on 64 -> 256 points per period, horizon doubled from 40 periods, "
+                       "damped Newton, NLopt Bobyqa over the start phase, Richardson in the grid")
+
+
+def _section_points(t, x, v, period):
+    """The path at every phase-0 time inside it, by linear interpolation between its steps."""
+    k = np.arange(np.ceil(t[0] / period), np.floor(t[-1] / period) + 1)
+    ts = k * period
+    return np.interp(ts, t, x), np.interp(ts, t, v)
+
+
+def fig_escape_paths(ctx):
+    name = "escape_paths"
+    m = model(0.9)
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 2, figsize=(11.5, 9.5), gridspec_kw=dict(height_ratios=[1.3, 1]))
+    b = escapade.basins(m, nx=ctx.size["basin_grid"], nv=ctx.size["basin_grid"], progress=False)
+    arrays, numbers = {}, {}
+    for col, direction in enumerate(("high_to_low", "low_to_high")):
+        q = escapade.quasipotential(m, direction, method="both")
+        sh = q["shooting"]
+        path = sh["path"]
+        ax = axes[0, col]
+        handles = plot.basins(ax, b["labels"], b["x"], b["v"], b["legend"],
+                              [(a["name"], a["section_point"]) for a in b["attractors"]],
+                              saddle=q["saddle"]["section_point"])
+        for im in ax.get_images():
+            im.set_alpha(0.35)
+        # The paper's ensemble from the saddle on: noise-free trajectories from the crossing point and
+        # from points 1e-3 away from it, sampled on the section.
+        rng = np.random.default_rng(SEED)
+        relax = []
+        for k in range(6):
+            start = sh["crossing_point"] + (0 if k == 0 else 1e-3 * rng.normal(size=2))
+            t0 = sh["crossing_time"]
+            xs, vs = _orbit(m, start, periods=150, t0=t0, samples=64)
+            ts = np.linspace(t0, t0 + 150 * m.period, len(xs))
+            relax.append(_section_points(ts, xs, vs, m.period))
+        section = _section_points(path["t"], path["x"], path["v"], m.period)
+        title = ("(a) high -> low" if col == 0 else "(b) low -> high") + \
+            f": U = {q['barrier']:.4g} (direct minimisation {q['direct']['barrier']:.4g})"
+        plot.escape_path(ax, section, relax, plot.DIRECTION_COLOURS[direction], title)
+        box = 0.9
+        ax.set_xlim(-box, box)
+        ax.set_ylim(-box, box)
+        ax.legend(handles=handles + ax.get_legend_handles_labels()[0][-2:], fontsize=7, loc="lower left",
+                  framealpha=0.9)
+        periods = (path["t"] - path["t"][0]) / m.period
+        plot.control_and_action(axes[1, col], periods, path["u"], path["action"], plot.DIRECTION_COLOURS[direction])
+        axes[1, col].set_title(("(c)" if col == 0 else "(d)") + " the optimal noise along the path and its action",
+                               fontsize=9)
+        for k in ("t", "x", "v", "u", "action"):
+            arrays[f"{direction}_{k}"] = path[k]
+            arrays[f"{direction}_direct_{k}"] = q["direct"]["path"][k]
+        numbers[f"U {direction} (action plot)"] = sh["barrier"]
+        numbers[f"U {direction} (direct minimisation)"] = q["direct"]["barrier"]
+        numbers[f"{direction} launch phase (rad)"] = sh["launch_phase"]
+        numbers[f"{direction} periods from launch to crossing"] = float(periods[-1])
+    numbers["U paper, high -> low"] = 4.21e-5
+    numbers["U paper, low -> high"] = 2.82e-3
+    numbers["ratio low->high / high->low"] = numbers["U low_to_high (action plot)"] / numbers["U high_to_low (action plot)"]
+    fig.tight_layout()
+    settings = dict(Omega=0.9, **_quasipotential_settings())
+    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
+    return Record(name, "Most probable escape paths",
+                  "Minimum-action paths from each attractor to the boundary of its basin at Omega = 0.9 (the "
+                  "action plot), on the phase-0 section over the basins, with noise-free trajectories from the "
+                  "crossing on (grey); below, the control u (the optimal noise) and the action accumulated, "
+                  "which ends at U.", settings, numbers, files)
+
+
+def fig_quasipotential_frequency(ctx):
+    name = "quasipotential_vs_frequency"
+    count = 24 if ctx.size_name == "paper" else 6
+    curve = escapade.quasipotential_curve(model(), count=count, method="shooting")
+    f_hz = curve["omega"] * F_N
+    fig, (ax,) = _figure(1, width=7.0, height=4.8)
+    marks = [(0.9 * F_N, 4.21e-5, "paper, 18 Hz (action plot)", "k^"), (0.9 * F_N, 2.82e-3, None, "k^")]
+    # The Monte Carlo fit at 18 Hz, when this run made the sigma ensembles.
+    runs = [(sg, r) for (w, sg), r in ctx.ensembles.items() if w == round(0.9, 12)]
+    mc = None
+    if len(runs) >= 2:
+        sig = np.array([x for x, _ in runs])
+        rates = [r["statistics"]["rate"] for _, r in runs]
+        rate, lo, hi = (np.array([q[k] for q in rates]) for k in ("rate", "lower", "upper"))
+        ok = rate > 0
+        if ok.sum() >= 2:
+            mc = barrier_fit(sig[ok], rate[ok], lo[ok], hi[ok])
+            marks.append((0.9 * F_N, mc["barrier"], "Monte Carlo fit (this run)", "gD"))
+    folds = [("jump-down", curve["jump_down"] * F_N), ("jump-up", curve["jump_up"] * F_N)]
+    plot.quasipotential(ax, f_hz, curve["high_to_low"], curve["low_to_high"], folds, marks)
+    if mc is not None:
+        ax.errorbar([0.9 * F_N], [mc["barrier"]], yerr=[[mc["barrier"] - mc["barrier_low"]], [mc["barrier_high"] - mc["barrier"]]],
+                    color="g", capsize=3, lw=1)
+    ax.set_title("Quasipotential barriers across the bistable range", fontsize=10)
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    crossover = None
+    diff = curve["high_to_low"] - curve["low_to_high"]
+    if np.any(diff > 0):
+        crossover = float(f_hz[np.argmax(diff > 0)])
+    numbers = {"frequencies": count, "jump-down (Hz)": folds[0][1], "jump-up (Hz)": folds[1][1],
+               "U high->low, lowest frequency": float(curve["high_to_low"][0]),
+               "U low->high, lowest frequency": float(curve["low_to_high"][0]),
+               "first frequency where high->low exceeds low->high (Hz)": crossover if crossover else "none",
+               "curve seconds": curve["seconds"]}
+    if mc is not None:
+        numbers["U Monte Carlo fit at 18 Hz"] = mc["barrier"]
+    arrays = dict(omega=curve["omega"], f_hz=f_hz, high_to_low=curve["high_to_low"], low_to_high=curve["low_to_high"])
+    settings = dict(count=count, f_n=F_N, **_quasipotential_settings())
+    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers,
+                                             monte_carlo_fit=mc))
+    return Record(name, "Quasipotential against the forcing frequency",
+                  "Both barriers (action plot) at frequencies evenly inside the bistable range; escape from the "
+                  "high attractor in red, from the low one in blue, as in the paper.", settings, numbers, files)
+
+
+# Figure name (its files' stem) -> the function that makes it.
 FIGURES = {
     "frequency_response": fig_frequency_response,
     "basins_18hz": fig_basins_18hz,
@@ -508,6 +620,8 @@ FIGURES = {
     "survival_vs_frequency": fig_survival_frequency,
     "escape_vs_frequency": fig_boxes_frequency,
     "log_rate_vs_inverse_sigma2": fig_log_rate,
+    "escape_paths": fig_escape_paths,
+    "quasipotential_vs_frequency": fig_quasipotential_frequency,
 }
 
 

@@ -129,23 +129,33 @@ ActionPlotResult action_plot(const NoisySystem& s, const State& phase0_point, co
   };
   // The coarse scan: the objective jumps where the number of windings before the crossing changes,
   // so a local method alone would stop at the first step it meets.
-  std::vector<std::pair<double, std::pair<double, double>>> scan;
+  struct ScanPoint {
+    double action, angle, phase;
+    int row;
+  };
+  std::vector<ScanPoint> scan;
   for (int j = 0; j < settings.phases; ++j)
     for (int i = 0; i < settings.angles; ++i) {
       const double angle = 2.0 * pi * i / settings.angles, phase = 2.0 * pi * j / settings.phases;
-      scan.push_back({action(angle, phase), {angle, phase}});
+      scan.push_back({action(angle, phase), angle, phase, j});
     }
-  std::sort(scan.begin(), scan.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  if (!std::isfinite(scan.front().first))
+  std::sort(scan.begin(), scan.end(), [](const ScanPoint& a, const ScanPoint& b) { return a.action < b.action; });
+  if (!std::isfinite(scan.front().action))
     throw std::runtime_error("no launch left the start basin within " + std::to_string(settings.max_periods) +
                              " periods");
-  r.scan_barrier = scan.front().first;
-  double best = scan.front().first;
-  std::vector<double> best_x = {scan.front().second.first, scan.front().second.second};
+  r.scan_barrier = scan.front().action;
+  // Seeds from distinct launch phases: each row's best lies at its own jump, and the rows' best
+  // branches differ, so the seeds should too.
+  std::vector<ScanPoint> seeds;
+  for (const ScanPoint& p : scan) {
+    if (int(seeds.size()) >= settings.refine_seeds || !std::isfinite(p.action)) break;
+    if (std::none_of(seeds.begin(), seeds.end(), [&](const ScanPoint& q) { return q.row == p.row; })) seeds.push_back(p);
+  }
+  double best = scan.front().action;
+  std::vector<double> best_x = {scan.front().angle, scan.front().phase};
   const double step_angle = pi / settings.angles, step_phase = pi / settings.phases;
-  for (int seed = 0; seed < std::min<int>(settings.refine_seeds, int(scan.size())); ++seed) {
-    if (!std::isfinite(scan[std::size_t(seed)].first)) break;
-    std::vector<double> x = {scan[std::size_t(seed)].second.first, scan[std::size_t(seed)].second.second};
+  for (const ScanPoint& seed : seeds) {
+    std::vector<double> x = {seed.angle, seed.phase};
     nlopt::opt opt(nlopt::LN_SBPLX, 2);
     opt.set_min_objective(
         [](const std::vector<double>& v, std::vector<double>&, void* data) {
@@ -157,12 +167,11 @@ ActionPlotResult action_plot(const NoisySystem& s, const State& phase0_point, co
     opt.set_xtol_abs(1e-9);
     opt.set_ftol_rel(1e-12);
     opt.set_maxeval(settings.refine_evaluations);
-    double value = scan[std::size_t(seed)].first;
+    double value = seed.action;
     try {
       opt.optimize(x, value);
     } catch (const nlopt::roundoff_limited&) {
-      // The objective's steps stop the simplex before its tolerances: its best point stands.
-      value = opt.last_optimum_value();
+      // The objective's jumps stop the simplex before its tolerances: its best point stands.
     }
     if (value < best) {
       best = value;

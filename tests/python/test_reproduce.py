@@ -103,7 +103,7 @@ def test_the_barrier_fit_recovers_a_known_line():
     """Rates exactly on log lambda = -U / sigma^2 + log C, with intervals of any width: U and C back."""
     sigma = np.array([0.003, 0.0035, 0.004, 0.0045])
     rate = np.exp(-4e-5 / sigma**2 + np.log(0.5))
-    fit = reproduce.fit_barrier_wls(sigma, rate, rate / np.array([1.5, 2, 1.2, 3]), rate * np.array([1.5, 2, 1.2, 3]))
+    fit = reproduce.barrier_fit(sigma, rate, rate / np.array([1.5, 2, 1.2, 3]), rate * np.array([1.5, 2, 1.2, 3]))
     assert fit["barrier"] == pytest.approx(4e-5, rel=1e-9)
     assert fit["log_prefactor"] == pytest.approx(np.log(0.5), rel=1e-9)
 
@@ -127,3 +127,33 @@ def test_the_trial_figure_is_the_ensembles_trial(out):
     hn, ln = meta["numbers"]["high attractor norm"], meta["numbers"]["low attractor norm"]
     assert abs(np.median(d["norm"][: d["escape_period"] // 2]) - hn) < 0.1
     assert abs(np.median(d["norm"][-50:]) - ln) < 0.1
+
+
+def test_the_escape_paths_show_the_asymmetry_and_end_at_the_saddle(out):
+    d, meta = data(out, "escape_paths")
+    n = meta["numbers"]
+    up, down = n["U low_to_high (action plot)"], n["U high_to_low (action plot)"]
+    assert up > 60 * down  # the paper: "larger by a factor of about 67"
+    for direction in ("high_to_low", "low_to_high"):
+        shooting, direct = n[f"U {direction} (action plot)"], n[f"U {direction} (direct minimisation)"]
+        assert abs(shooting - direct) < 1e-3 * direct  # two independent methods
+        assert d[f"{direction}_action"][-1] == pytest.approx(shooting, rel=1e-12)
+    # The optimal path leaves the basin next to the saddle orbit, which lies on its boundary.
+    saddle = escapade.attractors(escapade.Duffing())["saddle"]["section_point"]
+    m = escapade.Duffing()
+    for direction in ("high_to_low", "low_to_high"):
+        t, x, v = d[f"{direction}_t"], d[f"{direction}_x"], d[f"{direction}_v"]
+        end = reproduce._orbit(m, (x[-1], v[-1]), periods=1.0 - (t[-1] / m.period) % 1.0, t0=t[-1], samples=50)
+        # (the crossing point carried to the next phase-0 section)
+        assert np.hypot(end[0][-1] - saddle[0], end[1][-1] - saddle[1]) < 0.05
+
+
+def test_the_barriers_against_frequency_cross_the_bistable_range_as_in_the_paper(out):
+    d, meta = data(out, "quasipotential_vs_frequency")
+    # Escape from the high attractor gets harder toward the jump-up fold, from the low one easier.
+    assert np.all(np.diff(d["high_to_low"]) > 0)
+    assert np.all(np.diff(d["low_to_high"]) < 0)
+    assert d["low_to_high"][0] > 100 * d["high_to_low"][0]
+    # The frequencies lie inside the continuation's folds.
+    n = meta["numbers"]
+    assert n["jump-down (Hz)"] < d["f_hz"].min() and d["f_hz"].max() < n["jump-up (Hz)"]

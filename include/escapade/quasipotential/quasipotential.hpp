@@ -79,9 +79,9 @@ OrbitFrame orbit_frame(const NoisySystem& system, const State& phase0_point, dou
 struct ActionPlotSettings {
   int steps_per_period = 128;  // RK4 steps of the characteristics per forcing period
   double launch_level = 1e-8;  // quadratic quasipotential of the launch points
-  int angles = 16, phases = 4; // the coarse scan over launch angle and launch phase
-  int refine_seeds = 2;        // best scan points refined locally (NLopt Sbplx)
-  int refine_evaluations = 120;  // launches per refinement
+  int angles = 24, phases = 8; // the coarse scan over launch angle and launch phase
+  int refine_seeds = 4;        // scan points refined locally (NLopt Sbplx): the best of distinct phases
+  int refine_evaluations = 80; // launches per refinement
   int max_periods = 4000;      // a path not across the boundary by then does not count
   int bisections = 20;         // of the crossing time within the period where the path leaves (to T / 2^20)
 };
