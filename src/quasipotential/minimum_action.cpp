@@ -2,9 +2,11 @@
 //
 // S = h/2 sum_k r_k^2, r_k = (x_{k+1} - 2 x_k + x_{k-1}) / h^2 - a(t_k, x_k, (x_{k+1} - x_{k-1}) / 2h),
 // k = 1 .. K-1, with x_0, x_1 on the start orbit and x_{K-1}, x_K on the end orbit. Each r_k
-// couples three neighbours, so the Hessian is pentadiagonal: damped Newton with a banded
-// factorisation converges in a few steps where L-BFGS, facing a condition number that grows like
-// (steps per period)^4, crawls. NLopt minimises over the one remaining variable, the start phase.
+// couples three neighbours, so the Hessian is pentadiagonal and a damped Newton step costs O(K);
+// the Hessian's condition number grows like (points per period)^4, which is what first-order
+// methods such as L-BFGS cannot absorb. The transition's slide along the horizon is a soft mode
+// that still takes Newton tens to hundreds of steps per horizon. NLopt minimises over the one
+// remaining variable, the start phase.
 #include "escapade/quasipotential/quasipotential.hpp"
 
 #include <Eigen/SparseCholesky>

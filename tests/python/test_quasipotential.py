@@ -77,3 +77,27 @@ def test_command_line_refuses_bad_input_in_one_line(quasipotential_cli, tmp_path
     assert r.returncode == 2
     assert r.stderr.count("\n") == 1 and "no bistability" in r.stderr
     assert list(tmp_path.iterdir()) == []
+
+
+def test_command_line_fits_the_escape_mc_rates_beside_the_barrier(quasipotential_cli, escape_mc, tmp_path):
+    summaries, sigma, rate, events = [], [], [], []
+    for s in ("0.006", "0.008"):
+        j = tmp_path / f"mc_{s}.json"
+        r = subprocess.run([escape_mc, "--sigma", s, "--trials", "32", "--periods", "400", "--dt", "1e-3",
+                            "--no-progress", f"--csv={tmp_path / 'trials.csv'}", f"--json={j}"],
+                           capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stderr
+        summary = json.loads(j.read_text())
+        rate.append(summary["statistics"]["escape_rate"]["rate_per_period"])
+        events.append(summary["statistics"]["escape_rate"]["events"])
+        sigma.append(float(s))
+        summaries.append(str(j))
+    r = subprocess.run([quasipotential_cli, "--direction", "high-to-low", "--method", "shooting",
+                        "--out", str(tmp_path / "qp"), "--mc-summary", *summaries],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    fit = json.loads((tmp_path / "qp.json").read_text())["monte_carlo_fit"]
+    expected = escapade.barrier_fit(sigma, rate, events=events)
+    assert fit["barrier"] == pytest.approx(expected["barrier"], rel=1e-12)
+    assert fit["sigma_window"] == [0.006, 0.008]
+    assert "Monte Carlo fit over sigma in [0.006, 0.008]" in r.stdout
