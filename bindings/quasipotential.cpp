@@ -111,13 +111,13 @@ void bind_quasipotential(py::module_& m) {
       "rate ~ C exp(-U / sigma^2). method 'shooting' is the action plot (characteristics launched from\n"
       "the periodic Lyapunov solution, first crossing of the basin boundary, minimised over launch angle\n"
       "and phase), 'direct' the minimisation of the x-only action over a growing horizon; 'both' runs\n"
-      "both (they agree to about 1e-5). Each result carries its most probable escape path (t, x, v, the\n"
+      "both, and 'barrier' is the lower (each is an upper bound on U; they agree to about 1e-5 at 0.9). Each result carries its most probable escape path (t, x, v, the\n"
       "control u and the action accumulated). Raises ValueError when the model is not bistable there.");
 
   m.def(
       "quasipotential_curve",
       [](const Duffing& model, int count, const std::string& method, const std::optional<py::function>& progress) {
-        QuasipotentialSettings s = settings_for(method == "both" ? "shooting" : method, 128, 1e-8, 256);
+        QuasipotentialSettings s = settings_for(method == "both" ? "direct" : method, 128, 1e-8, 256);
         QuasipotentialCurve c;
         {
           py::gil_scoped_release release;
@@ -137,9 +137,10 @@ void bind_quasipotential(py::module_& m) {
         out["seconds"] = c.seconds;
         return out;
       },
-      py::arg("model"), py::arg("count") = 20, py::arg("method") = "shooting", py::arg("progress") = py::none(),
+      py::arg("model"), py::arg("count") = 20, py::arg("method") = "direct", py::arg("progress") = py::none(),
       "Both barriers at `count` frequencies evenly inside the bistable range (between the continuation's\n"
-      "jump-down and jump-up folds, ends excluded). progress(done, count) is called after each frequency;\n"
+      "jump-down and jump-up folds, ends excluded), by one method: 'direct' (the default, and the robust\n"
+      "one) or 'shooting'. progress(done, count) is called after each frequency;\n"
       "Ctrl-C stops the run there with KeyboardInterrupt.");
 
   m.def(

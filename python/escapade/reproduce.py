@@ -491,7 +491,7 @@ def _orbit(m, point, periods=1.0, t0=0.0, samples=400):
 def _quasipotential_settings():
     return dict(convention="dv = f dt + sigma dW, S = 1/2 int (v' - f)^2 dt, rate ~ C exp(-U / sigma^2)",
                 shooting="action plot: RK4 characteristics (128 steps per period) from the periodic Lyapunov "
-                         "launch (level 1e-8), first crossing of the basin boundary, 24 x 8 scan + NLopt Sbplx from 4 seeds",
+                         "launch (level 1e-8), first crossing of the basin boundary, 24 angles x 8 phases in [0, pi) (the model's symmetry) + NLopt Sbplx from 4 seeds",
                 direct="x-only action on 64 -> 256 points per period, horizon doubled from 40 periods, "
                        "damped Newton, NLopt Bobyqa over the start phase, Richardson in the grid")
 
@@ -566,7 +566,7 @@ def fig_escape_paths(ctx):
 def fig_quasipotential_frequency(ctx):
     name = "quasipotential_vs_frequency"
     count = 24 if ctx.size_name == "paper" else 6
-    curve = escapade.quasipotential_curve(model(), count=count, method="shooting")
+    curve = escapade.quasipotential_curve(model(), count=count, method="direct")
     f_hz = curve["omega"] * F_N
     fig, (ax,) = _figure(1, width=7.0, height=4.8)
     marks = [(0.9 * F_N, 4.21e-5, "paper, 18 Hz (action plot)", "k^"), (0.9 * F_N, 2.82e-3, None, "k^")]
@@ -605,7 +605,7 @@ def fig_quasipotential_frequency(ctx):
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers,
                                              monte_carlo_fit=mc))
     return Record(name, "Quasipotential against the forcing frequency",
-                  "Both barriers (action plot) at frequencies evenly inside the bistable range; escape from the "
+                  "Both barriers (direct minimisation) at frequencies evenly inside the bistable range; escape from the "
                   "high attractor in red, from the low one in blue, as in the paper.", settings, numbers, files)
 
 

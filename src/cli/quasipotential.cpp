@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"high-to-low", "low-to-high", "both"}));
   app.add_option("--method", method, "shooting (the action plot), direct, or both (they must agree)")
       ->check(CLI::IsMember({"shooting", "direct", "both"}));
-  app.add_option("--curve", curve, "also both barriers at this many frequencies inside the bistable range (shooting)");
+  app.add_option("--curve", curve, "also both barriers at this many frequencies inside the bistable range (direct, unless --method shooting)");
   app.add_option("--mc-summary", mc_summaries, "escape_mc JSON summaries at several sigma: the fit of log lambda "
                                                "against 1/sigma^2 beside the minimum-action barrier");
   app.add_option("--out", out, "output prefix: PREFIX.json, PREFIX_path_<direction>.csv, PREFIX_curve.csv");

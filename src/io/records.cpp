@@ -136,6 +136,7 @@ nlohmann::json to_json(const QuasipotentialSettings& s) {
   return {{"convention", "dv = f dt + sigma dW, S = 1/2 int (v' - f)^2 dt, rate ~ C exp(-U / sigma^2)"},
           {"shooting", {{"run", s.shooting}, {"scheme", "RK4 on Hamilton's equations"}, {"steps_per_period", a.steps_per_period},
                         {"launch_level", a.launch_level}, {"angles", a.angles}, {"phases", a.phases},
+                        {"phase_range", a.phase_range},
                         {"refine_seeds", a.refine_seeds}, {"refine_evaluations", a.refine_evaluations},
                         {"max_periods", a.max_periods}, {"bisections", a.bisections}}},
           {"direct", {{"run", s.direct}, {"scheme", "central differences in x, damped Newton, Richardson in h"},

@@ -118,9 +118,9 @@ double launch_action(const NoisySystem& s, const State& phase0_point, const Star
 ActionPlotResult action_plot(const NoisySystem& s, const State& phase0_point, const StartBasin& in_start_basin,
                              const ActionPlotSettings& settings) {
   if (settings.steps_per_period < 4 || settings.angles < 1 || settings.phases < 1 || settings.max_periods < 1 ||
-      !(settings.launch_level > 0.0) || settings.refine_seeds < 0 || settings.refine_evaluations < 1 || settings.bisections < 0)
+      !(settings.launch_level > 0.0) || !(settings.phase_range > 0.0) || settings.refine_seeds < 0 || settings.refine_evaluations < 1 || settings.bisections < 0)
     throw std::invalid_argument("action plot settings: steps_per_period >= 4, angles, phases, max_periods >= 1, "
-                                "launch_level > 0, refine_evaluations >= 1, refine_seeds and bisections >= 0");
+                                "launch_level > 0, phase_range > 0, refine_evaluations >= 1, refine_seeds and bisections >= 0");
   const auto started = std::chrono::steady_clock::now();
   ActionPlotResult r;
   auto action = [&](double angle, double phase) {
@@ -136,7 +136,7 @@ ActionPlotResult action_plot(const NoisySystem& s, const State& phase0_point, co
   std::vector<ScanPoint> scan;
   for (int j = 0; j < settings.phases; ++j)
     for (int i = 0; i < settings.angles; ++i) {
-      const double angle = 2.0 * pi * i / settings.angles, phase = 2.0 * pi * j / settings.phases;
+      const double angle = 2.0 * pi * i / settings.angles, phase = settings.phase_range * j / settings.phases;
       scan.push_back({action(angle, phase), angle, phase, j});
     }
   std::sort(scan.begin(), scan.end(), [](const ScanPoint& a, const ScanPoint& b) { return a.action < b.action; });
@@ -153,7 +153,7 @@ ActionPlotResult action_plot(const NoisySystem& s, const State& phase0_point, co
   }
   double best = scan.front().action;
   std::vector<double> best_x = {scan.front().angle, scan.front().phase};
-  const double step_angle = pi / settings.angles, step_phase = pi / settings.phases;
+  const double step_angle = pi / settings.angles, step_phase = 0.5 * settings.phase_range / settings.phases;
   for (const ScanPoint& seed : seeds) {
     std::vector<double> x = {seed.angle, seed.phase};
     nlopt::opt opt(nlopt::LN_SBPLX, 2);

@@ -161,8 +161,8 @@ QuasipotentialCurve quasipotential_curve(const Duffing& model, int count, const 
   if (!(c.jump_down > 0.0 && c.jump_up > c.jump_down))
     throw std::invalid_argument("the frequency response has no bistable range (no jump-down and jump-up folds)");
   QuasipotentialSettings one = settings;
-  if (one.shooting) one.direct = false;
-  c.method = one.shooting ? "shooting" : "direct";
+  if (one.direct) one.shooting = false;
+  c.method = one.direct ? "direct" : "shooting";
   for (int i = 0; i < count; ++i) {
     Duffing m = model;
     m.Omega = c.jump_down + (c.jump_up - c.jump_down) * (i + 1.0) / (count + 1.0);

@@ -21,6 +21,7 @@
 #include "escapade/model/duffing.hpp"
 #include "escapade/orbit/shooting.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -79,9 +80,10 @@ OrbitFrame orbit_frame(const NoisySystem& system, const State& phase0_point, dou
 struct ActionPlotSettings {
   int steps_per_period = 128;  // RK4 steps of the characteristics per forcing period
   double launch_level = 1e-8;  // quadratic quasipotential of the launch points
-  int angles = 24, phases = 8; // the coarse scan over launch angle and launch phase
+  int angles = 24, phases = 16;  // the coarse scan over launch angle and launch phase
+  double phase_range = 2.0 * pi;  // the scan's phases lie in [0, phase_range)
   int refine_seeds = 4;        // scan points refined locally (NLopt Sbplx): the best of distinct phases
-  int refine_evaluations = 80; // launches per refinement
+  int refine_evaluations = 60; // launches per refinement
   int max_periods = 4000;      // a path not across the boundary by then does not count
   int bisections = 20;         // of the crossing time within the period where the path leaves (to T / 2^20)
 };
@@ -140,8 +142,17 @@ MinimumActionResult minimum_action(const Oscillator& oscillator, const State& st
 enum class Direction { high_to_low, low_to_high };
 const char* to_string(Direction d);
 
+// The paper's model is symmetric under (x, v, t) -> (-x, -v, t + T/2): the launch at phase psi + pi
+// and angle + pi is the launch at psi and angle, mirrored. Launch phases in [0, pi) cover every path.
+inline ActionPlotSettings symmetric_scan() {
+  ActionPlotSettings s;
+  s.phase_range = pi;
+  s.phases = 8;
+  return s;
+}
+
 struct QuasipotentialSettings {
-  ActionPlotSettings action_plot;
+  ActionPlotSettings action_plot = symmetric_scan();
   MinimumActionSettings minimum_action;
   bool shooting = true;           // run method 1
   bool direct = true;             // run method 2
@@ -154,8 +165,13 @@ struct Quasipotential {
   bool has_shooting = false, has_direct = false;
   ActionPlotResult shooting;
   MinimumActionResult direct;
-  // The barrier: method 1's when it ran, else method 2's.
-  double barrier() const { return has_shooting ? shooting.barrier : direct.barrier; }
+  // The barrier. Each method gives an upper bound (the action at a boundary point; the action of a
+  // whole path on a finite horizon), and a search that misses the optimum errs upward: the lower
+  // of those that ran.
+  double barrier() const {
+    if (has_shooting && has_direct) return std::min(shooting.barrier, direct.barrier);
+    return has_shooting ? shooting.barrier : direct.barrier;
+  }
 };
 
 // The start attractor's basin test for the model at its Omega: the flow (RK4, 128 steps per period)
@@ -170,8 +186,9 @@ StartBasin start_basin(const Duffing& model, const PeriodicOrbit& start, const P
 Quasipotential quasipotential(const Duffing& model, Direction direction, const QuasipotentialSettings& settings = {});
 
 // Both barriers at `count` frequencies evenly inside the bistable range (the continuation's folds,
-// ends excluded), with the chosen method (shooting unless only direct is set). `progress` is
-// called after each frequency with (done, count).
+// ends excluded), with one method: direct unless only shooting is set (the action plot's search
+// missed the optimum by 2% at some frequencies, the direct method nowhere). `progress` is called
+// after each frequency with (done, count).
 struct QuasipotentialCurve {
   std::vector<double> omega, high_to_low, low_to_high;
   double jump_down = 0.0, jump_up = 0.0;  // the folds
