@@ -10,7 +10,10 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <mutex>
 #include <limits>
 #include <cmath>
 #include <stdexcept>
@@ -163,14 +166,35 @@ QuasipotentialCurve quasipotential_curve(const Duffing& model, int count, const 
   QuasipotentialSettings one = settings;
   if (one.direct) one.shooting = false;
   c.method = one.direct ? "direct" : "shooting";
+  c.omega.resize(std::size_t(count));
+  c.high_to_low.resize(std::size_t(count));
+  c.low_to_high.resize(std::size_t(count));
+  // The frequencies are independent: one per OpenMP thread. An exception may not leave the
+  // parallel region, so the first is kept and rethrown after it.
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+  std::atomic<int> done{0};
+  std::mutex report;
+#pragma omp parallel for schedule(dynamic, 1)
   for (int i = 0; i < count; ++i) {
-    Duffing m = model;
-    m.Omega = c.jump_down + (c.jump_up - c.jump_down) * (i + 1.0) / (count + 1.0);
-    c.omega.push_back(m.Omega);
-    c.high_to_low.push_back(quasipotential(m, Direction::high_to_low, one).barrier());
-    c.low_to_high.push_back(quasipotential(m, Direction::low_to_high, one).barrier());
-    if (progress) progress(i + 1, count);
+    if (failed) continue;
+    try {
+      Duffing m = model;
+      m.Omega = c.jump_down + (c.jump_up - c.jump_down) * (i + 1.0) / (count + 1.0);
+      c.omega[std::size_t(i)] = m.Omega;
+      c.high_to_low[std::size_t(i)] = quasipotential(m, Direction::high_to_low, one).barrier();
+      c.low_to_high[std::size_t(i)] = quasipotential(m, Direction::low_to_high, one).barrier();
+      const int finished = ++done;
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(report);
+        progress(finished, count);
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(report);
+      if (!failed.exchange(true)) failure = std::current_exception();
+    }
   }
+  if (failure) std::rethrow_exception(failure);
   c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return c;
 }

@@ -187,8 +187,9 @@ Quasipotential quasipotential(const Duffing& model, Direction direction, const Q
 
 // Both barriers at `count` frequencies evenly inside the bistable range (the continuation's folds,
 // ends excluded), with one method: direct unless only shooting is set (the action plot's search
-// missed the optimum by 2% at some frequencies, the direct method nowhere). `progress` is called
-// after each frequency with (done, count).
+// missed the optimum by 2% at some frequencies, the direct method nowhere), one frequency per
+// OpenMP thread. `progress` is called after each frequency with (done, count), from the thread
+// that finished it, one call at a time.
 struct QuasipotentialCurve {
   std::vector<double> omega, high_to_low, low_to_high;
   double jump_down = 0.0, jump_up = 0.0;  // the folds
