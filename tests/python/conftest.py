@@ -6,12 +6,16 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
-@pytest.fixture(scope="session")
-def escape_mc():
-    path = ROOT / "build" / "escape_mc"
+def built(name):
+    path = ROOT / "build" / name
     if not path.exists():
         pytest.fail(f"{path} is not built: run scripts/build.sh first")
     return str(path)
+
+
+@pytest.fixture(scope="session")
+def escape_mc():
+    return built("escape_mc")
 
 
 @pytest.fixture(scope="session")
@@ -23,7 +27,4 @@ def paper_model():
 
 @pytest.fixture(scope="session")
 def quasipotential_cli():
-    path = ROOT / "build" / "quasipotential"
-    if not path.exists():
-        pytest.fail(f"{path} is not built: run scripts/build.sh first")
-    return str(path)
+    return built("quasipotential")
