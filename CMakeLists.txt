@@ -40,7 +40,9 @@ target_include_directories(escapade_core INTERFACE
 target_compile_features(escapade_core INTERFACE cxx_std_17)
 target_link_libraries(escapade_core INTERFACE Eigen3::Eigen Random123::Random123)
 # The noise kernels vectorise only when sqrt need not set errno; simd loops are marked for OpenMP.
-target_compile_options(escapade_core INTERFACE "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-fopenmp-simd>")
+# No fused multiply-adds the source did not write: a contraction depends on the instruction set and
+# on how the compiler inlines, so results would differ between builds of the same source.
+target_compile_options(escapade_core INTERFACE "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-fopenmp-simd;-ffp-contract=off>")
 # The instruction set is part of the interface: Eigen's alignment, hence the layout of every
 # struct holding a fixed-size matrix, depends on it, so users compile with the library's flags.
 if(ESCAPADE_NATIVE)
@@ -56,7 +58,7 @@ add_library(escapade STATIC
   src/mc/statistics.cpp
   src/orbit/cvodes_period_map.cpp
   src/quasipotential/action_plot.cpp
-  src/quasipotential/duffing.cpp
+  src/quasipotential/system.cpp
   src/quasipotential/minimum_action.cpp
   src/quasipotential/orbit_frame.cpp
   src/sysid/fit.cpp

@@ -2,6 +2,7 @@
 // dt = 1e-4, from the high attractor): nanoseconds per Euler-Maruyama step per trajectory with 1
 // and 2 threads, and the normal generation alone. Prints JSON lines for bench/compare.py.
 #include "escapade/mc/ensemble.hpp"
+#include "escapade/models/duffing.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
   const std::uint32_t trials = argc > 1 ? std::uint32_t(std::atoi(argv[1])) : 64;
   const std::int64_t periods = argc > 2 ? std::atoll(argv[2]) : 10;
   const int repeats = 5;
-  const EscapeProblem problem = make_escape_problem(Duffing{}, StartAttractor::high);
+  const EscapeProblem<Duffing> problem = make_escape_problem(Duffing{}, StartAttractor::high);
   for (int threads : {1, 2}) {
     EnsembleSettings s;
     s.sigma = 0.0045;

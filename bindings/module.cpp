@@ -1,11 +1,11 @@
 // escapade._core: the library to Python, results as numpy arrays. Long runs release the GIL.
 #include "escapade/basins/basins.hpp"
 #include "escapade/io/atomic_file.hpp"
-#include "escapade/continuation/analytic.hpp"
+#include "escapade/models/duffing_analytic.hpp"
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/mc/statistics.hpp"
-#include "escapade/rng/normal_stream.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
 #include "escapade/sysid/fit.hpp"
 #include "escapade/sysid/simulated_sweep.hpp"
 #include "escapade/sysid/trial_protocol.hpp"

@@ -1,11 +1,11 @@
 // sysid: the model's parameters from a measured frequency sweep, in the paper's two steps: the
 // analytic fit (Nayfeh's curve, eta = F0), then the refinement of (beta, F, eta) against the
 // numerically continued response. Writes JSON whose "model" the other commands read (--model).
+#include "common.hpp"
 #include "escapade/io/atomic_file.hpp"
 #include "escapade/io/records.hpp"
 #include "escapade/sysid/fit.hpp"
 #include "escapade/version.hpp"
-#include "model_options.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -68,7 +68,6 @@ int main(int argc, char** argv) {
     }
     out["model"] = to_json(final_fit.model);
     out["model"].erase("Omega");  // the identification says nothing about the forcing frequency
-    out["model"].erase("period");
     out["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     json.stream() << out.dump(2) << "\n";
     json.commit();

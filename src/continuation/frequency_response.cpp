@@ -1,7 +1,7 @@
 #include "escapade/continuation/frequency_response.hpp"
 
-#include "escapade/continuation/analytic.hpp"
-#include "escapade/orbit/attractors.hpp"
+#include "escapade/core/orbit/attractors.hpp"
+#include "escapade/models/registry.hpp"
 
 #include <Eigen/Dense>
 
@@ -14,65 +14,92 @@ namespace escapade {
 
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-using Jacobian = Eigen::Matrix<double, 2, 3>;
+// A point u = (y0, p) of the curve's space.
+template <class S>
+using Vec = Eigen::Matrix<double, S::dim + 1, 1>;
+template <class S>
+using Jacobian = Eigen::Matrix<double, S::dim, S::dim + 1>;
+template <class S>
+using Square = Eigen::Matrix<double, S::dim + 1, S::dim + 1>;
 
-// G(u) = P(y0; Omega) - y0 at u = (x0, v0, Omega), with its Jacobian [M - I, dP/dOmega].
+// G(u) = P(y0; p) - y0 at u = (y0, p), with its Jacobian [M - I, dP/dp].
+template <class S>
 struct Evaluation {
-  Vec3 u;
-  FlowResult flow;
-  State residual;
-  Jacobian jacobian;
+  Vec<S> u;
+  FlowResult<S> flow;
+  typename S::State residual;
+  Jacobian<S> jacobian;
 };
 
+template <class S>
 class PeriodMapOnCurve {
  public:
-  PeriodMapOnCurve(const Duffing& model, int steps_per_period, int& evaluations)
-      : model_(model), steps_(steps_per_period), evaluations_(evaluations) {}
+  static constexpr int n = S::dim;
+  PeriodMapOnCurve(const S& model, const std::string& parameter, int steps_per_period, int& evaluations)
+      : model_(model), member_(parameter_named<S>(parameter).member), index_(parameter_index<S>(parameter)),
+        steps_(steps_per_period), evaluations_(evaluations) {}
 
-  Duffing model_at(double omega) const {
-    Duffing m = model_;
-    m.Omega = omega;
+  S model_at(double p) const {
+    S m = model_;
+    m.*member_ = p;
     return m;
   }
 
-  Evaluation at(const Vec3& u) const {
+  Evaluation<S> at(const Vec<S>& u) const {
     ++evaluations_;
-    Evaluation e{u, flow_with_variations(model_at(u[2]), u.head<2>(), 0.0, 1, steps_), {}, {}};
-    e.residual = e.flow.y - u.head<2>();
-    e.jacobian.leftCols<2>() = e.flow.phi - Matrix2::Identity();
-    e.jacobian.col(2) = e.flow.d_omega;
+    Evaluation<S> e{u, flow_with_variations(model_at(u[n]), typename S::State(u.template head<n>()), 0.0, 1, steps_, index_),
+                    {}, {}};
+    e.residual = e.flow.y - u.template head<n>();
+    e.jacobian.template leftCols<n>() = e.flow.phi - Matrix<S>::Identity();
+    e.jacobian.col(n) = e.flow.d_parameter;
     return e;
   }
 
-  PeriodicOrbit orbit(const Vec3& u) const { return orbit_from_flow(u.head<2>(), at(u).flow); }
+  PeriodicOrbit<S> orbit(const Vec<S>& u) const {
+    return orbit_from_flow<S>(typename S::State(u.template head<n>()), at(u).flow);
+  }
 
  private:
-  Duffing model_;
+  S model_;
+  double S::*member_;
+  int index_;
   int steps_;
   int& evaluations_;
 };
 
-// The unit tangent of the curve: the null vector of the 2 x 3 Jacobian (the cross product of its
-// rows), oriented along the previous tangent.
-Vec3 tangent(const Jacobian& j, const Vec3& previous) {
-  Vec3 t = Vec3(j.row(0)).cross(Vec3(j.row(1))).normalized();
-  return t.dot(previous) < 0.0 ? Vec3(-t) : t;
+// The unit tangent of the curve: the null vector of the n x (n+1) Jacobian (for n = 2 the cross
+// product of its rows), oriented along the previous tangent.
+template <class S>
+Vec<S> tangent(const Jacobian<S>& j, const Vec<S>& previous) {
+  Vec<S> t;
+  if constexpr (S::dim == 2) {
+    t = Eigen::Vector3d(j.row(0)).cross(Eigen::Vector3d(j.row(1))).normalized();
+  } else {
+    Square<S> a = Square<S>::Zero();
+    a.template topRows<S::dim>() = j;
+    a.row(S::dim) = previous.transpose();
+    Vec<S> rhs = Vec<S>::Zero();
+    rhs[S::dim] = 1.0;
+    t = a.fullPivLu().solve(rhs).normalized();
+  }
+  return t.dot(previous) < 0.0 ? Vec<S>(-t) : t;
 }
 
 // Newton on {G(u) = 0, t . (u - predicted) = 0}: the point of the curve on the hyperplane through
 // the predicted point normal to the tangent.
-std::optional<Evaluation> correct(const PeriodMapOnCurve& map, Vec3 u, const Vec3& t, double tolerance, int& iterations) {
-  const Vec3 predicted = u;
+template <class S>
+std::optional<Evaluation<S>> correct(const PeriodMapOnCurve<S>& map, Vec<S> u, const Vec<S>& t, double tolerance,
+                                     int& iterations) {
+  const Vec<S> predicted = u;
   for (iterations = 1; iterations <= 8; ++iterations) {
-    const Evaluation e = map.at(u);
+    const Evaluation<S> e = map.at(u);
     if (!e.residual.allFinite()) return std::nullopt;
-    Eigen::Matrix3d a;
-    a.topRows<2>() = e.jacobian;
-    a.row(2) = t.transpose();
-    Vec3 rhs;
+    Square<S> a;
+    a.template topRows<S::dim>() = e.jacobian;
+    a.row(S::dim) = t.transpose();
+    Vec<S> rhs;
     rhs << -e.residual, -t.dot(u - predicted);
-    const Vec3 du = a.fullPivLu().solve(rhs);
+    const Vec<S> du = a.fullPivLu().solve(rhs);
     if (e.residual.norm() < tolerance && du.norm() < 1e3 * tolerance) return e;
     u += du;
   }
@@ -81,51 +108,61 @@ std::optional<Evaluation> correct(const PeriodMapOnCurve& map, Vec3 u, const Vec
 
 // Newton on {G(u) = 0, indicator(M) = 0}, the gradient of the indicator by central differences:
 // det(M - I) locates a fold (a multiplier +1), det(M + I) a period doubling (a multiplier -1).
-template <class Indicator>
-std::optional<Vec3> refine(const PeriodMapOnCurve& map, Vec3 u, Indicator indicator, double omega_tolerance) {
-  auto value = [&](const Vec3& w) { return indicator(map.at(w).flow.phi); };
+template <class S, class Indicator>
+std::optional<Vec<S>> refine(const PeriodMapOnCurve<S>& map, Vec<S> u, Indicator indicator, double tolerance) {
+  constexpr int n = S::dim;
+  auto value = [&](const Vec<S>& w) { return indicator(map.at(w).flow.phi); };
   for (int it = 0; it < 30; ++it) {
-    const Evaluation e = map.at(u);
-    Eigen::Matrix3d a;
-    a.topRows<2>() = e.jacobian;
+    const Evaluation<S> e = map.at(u);
+    Square<S> a;
+    a.template topRows<n>() = e.jacobian;
     const double delta = 1e-6;
-    for (int k = 0; k < 3; ++k) {
-      Vec3 step = Vec3::Zero();
+    for (int k = 0; k <= n; ++k) {
+      Vec<S> step = Vec<S>::Zero();
       step[k] = delta;
-      a(2, k) = (value(u + step) - value(u - step)) / (2 * delta);
+      a(n, k) = (value(u + step) - value(u - step)) / (2 * delta);
     }
-    Vec3 rhs;
+    Vec<S> rhs;
     rhs << -e.residual, -indicator(e.flow.phi);
-    const Vec3 du = a.fullPivLu().solve(rhs);
+    const Vec<S> du = a.fullPivLu().solve(rhs);
     if (!du.allFinite()) return std::nullopt;
     u += du;
-    if (std::fabs(du[2]) < omega_tolerance && du.head<2>().norm() < 1e-9) return u;
+    if (std::fabs(du[n]) < tolerance && du.template head<n>().norm() < 1e-9) return u;
   }
   return std::nullopt;
 }
 
 // Where Omega turns on the arc from u (tangent t) over arclength h: bisection on the tangent's
 // Omega component of corrected points. Slower than Newton, but it cannot leave the curve.
-std::optional<Vec3> bisect_fold(const PeriodMapOnCurve& map, const Vec3& u, const Vec3& t, double h, double tolerance) {
+template <class S>
+std::optional<Vec<S>> bisect_fold(const PeriodMapOnCurve<S>& map, const Vec<S>& u, const Vec<S>& t, double h,
+                                  double tolerance) {
   double lo = 0.0, hi = h;
-  std::optional<Vec3> best;
+  std::optional<Vec<S>> best;
   for (int it = 0; it < 60 && hi - lo > 1e-3 * tolerance; ++it) {
     const double mid = 0.5 * (lo + hi);
     int iterations = 0;
     const auto e = correct(map, u + mid * t, t, tolerance, iterations);
     if (!e) return best;
     best = e->u;
-    (tangent(e->jacobian, t)[2] * t[2] > 0.0 ? lo : hi) = mid;
+    (tangent<S>(e->jacobian, t)[S::dim] * t[S::dim] > 0.0 ? lo : hi) = mid;
   }
   return best;
 }
 
-double fold_indicator(const Matrix2& m) { return (m - Matrix2::Identity()).determinant(); }
-double doubling_indicator(const Matrix2& m) { return (m + Matrix2::Identity()).determinant(); }
+template <class M>
+double fold_indicator(const M& m) {
+  return (m - M::Identity()).determinant();
+}
+template <class M>
+double doubling_indicator(const M& m) {
+  return (m + M::Identity()).determinant();
+}
 
 // Segments between folds get branch names: with two folds the outer segment of larger amplitude
 // is "high", the other "low" and the middle "saddle".
-void name_branches(FrequencyResponse& r, const std::vector<std::size_t>& fold_index) {
+template <class S>
+void name_branches(FrequencyResponse<S>& r, const std::vector<std::size_t>& fold_index) {
   const std::size_t segments = fold_index.size() + 1;
   auto segment_of = [&](std::size_t i) {
     return std::size_t(std::upper_bound(fold_index.begin(), fold_index.end(), i) - fold_index.begin());
@@ -146,96 +183,114 @@ void name_branches(FrequencyResponse& r, const std::vector<std::size_t>& fold_in
 
 }  // namespace
 
-FrequencyResponse continue_frequency_response(const Duffing& model, const ContinuationSettings& s) {
-  if (!(s.omega_min > 0.0 && s.omega_max > s.omega_min))
-    throw std::invalid_argument("the Omega range must satisfy 0 < omega_min < omega_max");
+template <class S>
+FrequencyResponse<S> continue_frequency_response(const S& model, const ContinuationSettings& s) {
+  constexpr int n = S::dim;
+  validate_model(model);
+  const Parameter<S>& parameter = parameter_named<S>(s.parameter);
+  if (!parameter.continuable)
+    throw std::invalid_argument("continuation cannot vary " + s.parameter + " (it is not a continuable parameter)");
+  const bool omega = s.parameter == "Omega";
+  if (!(std::isfinite(s.lower) && std::isfinite(s.upper) && s.upper > s.lower && (!omega || s.lower > 0.0)))
+    throw std::invalid_argument(omega ? "the Omega range must satisfy 0 < omega_min < omega_max"
+                                      : "the range of " + s.parameter + " must satisfy lower < upper, both finite");
   if (!(s.initial_step > 0.0 && s.min_step > 0.0 && s.max_step >= s.min_step))
     throw std::invalid_argument("continuation steps must be positive with min_step <= max_step");
-  FrequencyResponse r{model, s, {}, {}, {}, 0, false};
-  const PeriodMapOnCurve map(model, s.steps_per_period, r.period_map_evaluations);
+  if (s.steps_per_period < 4) throw std::invalid_argument("steps per period must be >= 4");
+  if (s.max_points < 2) throw std::invalid_argument("max points must be >= 2");
+  FrequencyResponse<S> r{model, s, {}, {}, {}, 0, false};
+  const PeriodMapOnCurve<S> map(model, s.parameter, s.steps_per_period, r.period_map_evaluations);
 
-  Duffing start_model = model;
-  start_model.Omega = s.omega_min;
+  const S start_model = map.model_at(s.lower);
   const auto start_orbits = find_period_one_orbits(start_model, {s.steps_per_period, 40, s.tolerance});
-  if (start_orbits.empty()) throw std::runtime_error("no period-1 orbit found at omega_min");
-  Vec3 u;
-  u << start_orbits.front().y0, s.omega_min;
-  Evaluation e = map.at(u);
-  Vec3 t = tangent(e.jacobian, Vec3(0.0, 0.0, 1.0));
-  r.points.push_back({u[2], orbit_from_flow(u.head<2>(), e.flow), ""});
+  if (start_orbits.empty())
+    throw std::runtime_error("no period-1 orbit found at " + s.parameter + " = " + std::to_string(s.lower) +
+                             ", the start of the continuation");
+  Vec<S> u;
+  u << start_orbits.front().y0, s.lower;
+  Evaluation<S> e = map.at(u);
+  Vec<S> t = tangent<S>(e.jacobian, Vec<S>::Unit(n));
+  r.points.push_back({u[n], orbit_from_flow<S>(typename S::State(u.template head<n>()), e.flow), ""});
 
   std::vector<std::size_t> fold_index;
   double h = s.initial_step;
   while (int(r.points.size()) < s.max_points) {
     int iterations = 0;
-    const auto next = correct(map, u + h * t, t, s.tolerance, iterations);
+    const auto next = correct(map, Vec<S>(u + h * t), t, s.tolerance, iterations);
     if (!next) {
       h *= 0.5;
-      if (h < s.min_step) throw std::runtime_error("continuation stalled at Omega = " + std::to_string(u[2]));
+      if (h < s.min_step)
+        throw std::runtime_error("continuation stalled at " + s.parameter + " = " + std::to_string(u[n]));
       continue;
     }
-    const Vec3 t_next = tangent(next->jacobian, t);
-    const Vec3 u_next = next->u;
-    // A fold: Omega turns back (its tangent component changes sign).
-    if (t[2] * t_next[2] < 0.0) {
-      const double theta = t[2] / (t[2] - t_next[2]);
-      auto fold = refine(map, u + theta * (u_next - u), fold_indicator, s.special_tolerance);
+    const Vec<S> t_next = tangent<S>(next->jacobian, t);
+    const Vec<S> u_next = next->u;
+    // A fold: the parameter turns back (its tangent component changes sign).
+    if (t[n] * t_next[n] < 0.0) {
+      const double theta = t[n] / (t[n] - t_next[n]);
+      auto fold = refine(map, Vec<S>(u + theta * (u_next - u)), fold_indicator<Matrix<S>>, s.special_tolerance);
       if (!fold) {  // Newton's start was too far: bisect along the arc, then polish
         const auto near = bisect_fold(map, u, t, h, s.tolerance);
-        if (near) fold = refine(map, *near, fold_indicator, s.special_tolerance);
+        if (near) fold = refine(map, *near, fold_indicator<Matrix<S>>, s.special_tolerance);
         if (!fold) fold = near;
       }
-      if (!fold) throw std::runtime_error("fold refinement failed near Omega = " + std::to_string(u[2]));
-      r.folds.push_back({SpecialPoint::Kind::fold, (*fold)[2], map.orbit(*fold), "fold"});
+      if (!fold) throw std::runtime_error("fold refinement failed near " + s.parameter + " = " + std::to_string(u[n]));
+      r.folds.push_back({SpecialPoint<S>::Kind::fold, (*fold)[n], map.orbit(*fold), "fold"});
       fold_index.push_back(r.points.size());
     }
     // A period doubling: a multiplier crosses -1.
     const double d0 = doubling_indicator(e.flow.phi), d1 = doubling_indicator(next->flow.phi);
     if (d0 * d1 < 0.0) {
       const double theta = d0 / (d0 - d1);
-      if (const auto pd = refine(map, u + theta * (u_next - u), doubling_indicator, s.special_tolerance))
-        r.period_doublings.push_back({SpecialPoint::Kind::period_doubling, (*pd)[2], map.orbit(*pd), "period-doubling"});
+      if (const auto pd = refine(map, Vec<S>(u + theta * (u_next - u)), doubling_indicator<Matrix<S>>, s.special_tolerance))
+        r.period_doublings.push_back({SpecialPoint<S>::Kind::period_doubling, (*pd)[n], map.orbit(*pd), "period-doubling"});
     }
     u = u_next;
     t = t_next;
     e = *next;
-    if (u[2] > s.omega_max || u[2] < s.omega_min) {
+    if (u[n] > s.upper || u[n] < s.lower) {
       r.complete = true;
       break;
     }
-    r.points.push_back({u[2], orbit_from_flow(u.head<2>(), e.flow), ""});
+    r.points.push_back({u[n], orbit_from_flow<S>(typename S::State(u.template head<n>()), e.flow), ""});
     h = iterations <= 2 ? std::min(1.5 * h, s.max_step) : iterations >= 5 ? std::max(0.7 * h, s.min_step) : h;
   }
   name_branches(r, fold_index);
   return r;
 }
 
-std::vector<PeriodicOrbit> orbits_at(const FrequencyResponse& r, double omega, const ShootingOptions& options) {
-  Duffing at = r.model;
-  at.Omega = omega;
-  std::vector<PeriodicOrbit> orbits;
+template <class S>
+std::vector<PeriodicOrbit<S>> orbits_at(const FrequencyResponse<S>& r, double value, const ShootingOptions& options) {
+  S at = r.model;
+  set_parameter(at, r.settings.parameter, value);
+  std::vector<PeriodicOrbit<S>> orbits;
   for (std::size_t i = 1; i < r.points.size(); ++i) {
-    const ResponsePoint &a = r.points[i - 1], &b = r.points[i];
-    if ((a.omega - omega) * (b.omega - omega) > 0.0 || a.omega == b.omega) continue;
-    const double w = (omega - a.omega) / (b.omega - a.omega);
-    const auto orbit = shoot(at, (1 - w) * a.orbit.y0 + w * b.orbit.y0, options);
+    const ResponsePoint<S> &a = r.points[i - 1], &b = r.points[i];
+    if ((a.value - value) * (b.value - value) > 0.0 || a.value == b.value) continue;
+    const double w = (value - a.value) / (b.value - a.value);
+    const auto orbit = shoot(at, typename S::State((1 - w) * a.orbit.y0 + w * b.orbit.y0), options);
     if (orbit) add_distinct(orbits, *orbit);
   }
   sort_by_amplitude(orbits);
   return orbits;
 }
 
-std::vector<PeriodicOrbit> continued_orbits(const Duffing& model, const ShootingOptions& options) {
+template <class S>
+std::vector<PeriodicOrbit<S>> continued_orbits(const S& model, const ShootingOptions& options) {
   ContinuationSettings s;
-  const double resonance = std::sqrt(std::max(model.alpha, 1e-12));
-  s.omega_min = 0.75 * std::min(model.Omega, resonance);
-  double top = std::max(model.Omega, resonance);
-  if (model.beta != 0.0 && model.alpha > 0.0)
-    for (double f : harmonic_balance_folds(model, s.omega_min, 3.0 * top).omega) top = std::max(top, f);
-  s.omega_max = 1.1 * top;
+  const std::array<double, 2> range = model.response_range();
+  s.lower = range[0];
+  s.upper = range[1];
   s.steps_per_period = 256;  // the curve only guides; shooting at Omega gives the accuracy
   s.tolerance = 1e-9;
   return orbits_at(continue_frequency_response(model, s), model.Omega, options);
 }
+
+#define ESCAPADE_INSTANTIATE(M)                                                                                  \
+  template FrequencyResponse<M> continue_frequency_response<M>(const M&, const ContinuationSettings&);           \
+  template std::vector<PeriodicOrbit<M>> orbits_at<M>(const FrequencyResponse<M>&, double, const ShootingOptions&); \
+  template std::vector<PeriodicOrbit<M>> continued_orbits<M>(const M&, const ShootingOptions&);
+ESCAPADE_MODELS(ESCAPADE_INSTANTIATE)
+#undef ESCAPADE_INSTANTIATE
 
 }  // namespace escapade

@@ -1,27 +1,105 @@
 #include "escapade/io/records.hpp"
 
+#include "escapade/models/registry.hpp"
 #include "escapade/version.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <set>
 
 namespace escapade {
 
-namespace {
-// JSON has no inf or NaN: an unbounded or undefined number is null.
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-nlohmann::json state(const State& y) { return {y[0], y[1]}; }
+
+namespace {
+template <class Y>
+nlohmann::json vector_json(const Y& y) {
+  nlohmann::json j = nlohmann::json::array();
+  for (int i = 0; i < int(y.size()); ++i) j.push_back(number(y[i]));
+  return j;
+}
 }  // namespace
 
-nlohmann::json to_json(const Duffing& m) {
-  return {{"eta", m.eta}, {"alpha", m.alpha}, {"beta", m.beta}, {"F", m.F}, {"Omega", m.Omega}, {"period", m.period()}};
+void write_csv(std::ostream& out, const Table& table, const std::vector<std::string>& comments) {
+  for (const std::string& c : comments) out << "# " << c << '\n';
+  for (std::size_t c = 0; c < table.columns.size(); ++c) out << (c ? "," : "") << table.columns[c].name;
+  out << '\n' << std::setprecision(17);
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      const Column& col = table.columns[c];
+      if (c) out << ',';
+      if (!col.strings.empty()) {
+        out << col.strings[r];
+      } else if (col.integer) {
+        out << std::llround(col.numbers[r]);
+      } else {
+        out << col.numbers[r];
+      }
+    }
+    out << '\n';
+  }
 }
 
-nlohmann::json to_json(const PeriodicOrbit& o) {
+// ---- models -------------------------------------------------------------------------------------
+
+template <class S>
+nlohmann::json to_json(const S& m) {
+  nlohmann::json j = {{"kind", S::kind}};
+  for (const Parameter<S>& p : S::parameters) j[p.name] = m.*p.member;
+  return j;
+}
+
+namespace {
+// The object holding the model in a record: "model" at the top, under "settings", or the record.
+const nlohmann::json& model_object(const nlohmann::json& record) {
+  if (record.is_object() && record.contains("model") && record["model"].is_object()) return record["model"];
+  if (record.is_object() && record.contains("settings") && record["settings"].is_object() &&
+      record["settings"].contains("model") && record["settings"]["model"].is_object())
+    return record["settings"]["model"];
+  return record;
+}
+}  // namespace
+
+std::string model_kind(const nlohmann::json& record) {
+  const nlohmann::json& m = model_object(record);
+  if (m.is_object() && m.contains("kind")) {
+    if (!m["kind"].is_string()) throw std::invalid_argument("the model's \"kind\" must be a string");
+    return m["kind"].get<std::string>();
+  }
+  return Duffing::kind;
+}
+
+template <class S>
+S model_from_json(const nlohmann::json& record, const std::string& source, S model) {
+  const nlohmann::json& m = model_object(record);
+  if (!m.is_object()) throw std::invalid_argument(source + ": a model is a JSON object of its parameters");
+  for (auto it = m.begin(); it != m.end(); ++it) {
+    if (it.key() == "kind") {
+      if (!it.value().is_string() || it.value().get<std::string>() != S::kind)
+        throw std::invalid_argument(source + ": the model's kind is not " + S::kind);
+      continue;
+    }
+    const Parameter<S>* p = find_parameter<S>(it.key());
+    if (!p) {
+      std::string known;
+      for (const Parameter<S>& q : S::parameters) known += std::string(known.empty() ? "" : ", ") + q.name;
+      throw std::invalid_argument(source + ": '" + it.key() + "' is not a parameter of " + S::kind + " (" + known + ")");
+    }
+    if (!it.value().is_number() || !std::isfinite(it.value().get<double>()))
+      throw std::invalid_argument(source + ": the model's " + it.key() + " must be a finite number");
+    model.*(p->member) = it.value().get<double>();
+  }
+  return model;
+}
+
+// ---- orbits, problems, statistics ---------------------------------------------------------------
+
+template <class S>
+nlohmann::json to_json(const PeriodicOrbit<S>& o) {
   nlohmann::json mu = nlohmann::json::array();
-  for (int i = 0; i < 2; ++i) mu.push_back({o.multipliers[i].real(), o.multipliers[i].imag()});
-  return {{"section_point", state(o.y0)},
+  for (int i = 0; i < S::dim; ++i) mu.push_back({o.multipliers[i].real(), o.multipliers[i].imag()});
+  return {{"section_point", vector_json(o.y0)},
           {"stability", to_string(o.stability)},
           {"floquet_type", to_string(o.type)},
           {"floquet_multipliers", mu},
@@ -30,16 +108,22 @@ nlohmann::json to_json(const PeriodicOrbit& o) {
           {"residual", o.residual}};
 }
 
-nlohmann::json to_json(const EscapeProblem& p) {
+namespace {
+nlohmann::json check_json(const CaptureCheck& c) {
+  return {{"safe", c.safe}, {"samples", c.samples}, {"periods", c.periods}, {"worst_distance", number(c.worst_distance)}};
+}
+}  // namespace
+
+template <class S>
+nlohmann::json to_json(const EscapeProblem<S>& p) {
   return {{"start", to_string(p.start)},
           {"attractors", {{"high", to_json(p.attractors.high)}, {"low", to_json(p.attractors.low)}, {"saddle", to_json(p.attractors.saddle)}}},
           {"escape_criterion",
-           {{"rule", "first phase-0 section point inside the destination's capture ball"},
+           {{"rule", "first phase-0 section point inside the destination's capture ball (Euclidean, full state)"},
             {"destination", to_string(p.start == StartAttractor::high ? StartAttractor::low : StartAttractor::high)},
-            {"capture_center", state(p.detector.destination.center)},
+            {"capture_center", vector_json(p.detector.destination.center)},
             {"capture_radius", p.detector.destination.radius},
-            {"capture_check", {{"safe", p.capture_check.safe}, {"samples", p.capture_check.samples},
-                               {"periods", p.capture_check.periods}, {"worst_distance", number(p.capture_check.worst_distance)}}},
+            {"capture_check", check_json(p.capture_check)},
             {"divergence_bound", p.detector.divergence_bound}}}};
 }
 
@@ -49,21 +133,42 @@ nlohmann::json to_json(const QuantileEstimate& q) {
 }
 
 nlohmann::json to_json(const RateEstimate& r) {
-  return {{"rate_per_period", number(r.rate)}, {"lower", number(r.lower)}, {"upper", number(r.upper)},
-          {"confidence", r.confidence}, {"tail_start", r.tail_start}, {"events", r.events}, {"exposure", r.exposure}};
+  nlohmann::json j = {{"rate_per_period", number(r.rate)}, {"lower", number(r.lower)}, {"upper", number(r.upper)},
+                      {"confidence", r.confidence}, {"tail_start", r.tail_start}, {"events", r.events},
+                      {"exposure", r.exposure}};
+  if (!(r.exposure > 0.0))
+    j["undefined"] = "no trial at risk after period " + std::to_string(std::llround(r.tail_start));
+  return j;
 }
 
 nlohmann::json to_json(const EscapeStatistics& s) {
-  return {{"trials", s.trials}, {"escaped", s.escaped}, {"censored", s.censored}, {"diverged", s.diverged},
-          {"median_escape_period", to_json(s.median)}, {"lower_quartile", to_json(s.lower_quartile)},
-          {"upper_quartile", to_json(s.upper_quartile)}, {"escape_rate", to_json(s.rate)}};
+  const SurvivalCurve& km = s.survival;
+  const ResampledSurvival& rs = s.resampled;
+  nlohmann::json resampled_std = nlohmann::json::array();
+  for (double d : rs.std_dev) resampled_std.push_back(number(d));
+  return {{"trials", s.trials},
+          {"escaped", s.escaped},
+          {"censored", s.censored},
+          {"diverged", s.diverged},
+          {"median_escape_period", to_json(s.median)},
+          {"lower_quartile", to_json(s.lower_quartile)},
+          {"upper_quartile", to_json(s.upper_quartile)},
+          {"escape_rate", to_json(s.rate)},
+          {"survival_kaplan_meier",
+           {{"time", km.time}, {"survival", km.survival}, {"std_error", km.std_error}, {"at_risk", km.at_risk},
+            {"events", km.events}}},
+          {"survival_resampled",
+           {{"time", rs.time}, {"mean", rs.mean}, {"std_dev", resampled_std}, {"bin_size", rs.bin_size},
+            {"draws", rs.draws}}}};
 }
 
-nlohmann::json run_settings(const EscapeProblem& p, const EnsembleSettings& s, const StepGrid& grid) {
+template <class S>
+nlohmann::json run_settings(const EscapeProblem<S>& p, const EnsembleSettings& s, const StepGrid& grid, double tail_start) {
   return {{"version", version},
           {"model", to_json(p.model)},
+          {"period", period(p.model)},
           {"sigma", s.sigma},
-          {"scheme", EulerMaruyama<Duffing>::name},
+          {"scheme", s.scheme},
           {"dt_requested", s.dt},
           {"dt_eff", grid.dt},
           {"steps_per_period", grid.steps_per_period},
@@ -71,64 +176,173 @@ nlohmann::json run_settings(const EscapeProblem& p, const EnsembleSettings& s, c
           {"trials", s.trials},
           {"first_trial", s.first_trial},
           {"seed", s.seed},
-          {"rng", "philox4x32-10, key (trial, seed lo), counter (step in period / 4, period, seed hi, stream 0), box-muller"},
-          {"start", to_string(p.start)}};
+          {"rng", "philox4x32-10, key (trial, seed lo), counter (draw in period / 4, period, seed hi, stream 0), box-muller"},
+          {"start", to_string(p.start)},
+          {"tail_start", tail_start}};
 }
 
+template <class S>
+EscapeStatistics run_statistics(const EscapeProblem<S>& p, const EnsembleSettings& s, const EnsembleRun& run,
+                                double tail_start) {
+  StatisticsSettings o;
+  o.horizon = s.periods;
+  o.tail_start = tail_start;
+  o.slowest_multiplier = std::abs(p.start_orbit().multipliers[0]);
+  o.seed = s.seed;
+  return escape_statistics(run.trials, o);
+}
+
+template <class S>
+nlohmann::json ensemble_summary(const EscapeProblem<S>& p, const EnsembleSettings& s, const EnsembleRun& run,
+                                double tail_start, double wall_seconds) {
+  const EscapeStatistics stats = run_statistics(p, s, run, tail_start);
+  return {{"settings", run_settings(p, s, run.grid, stats.rate.tail_start)},
+          {"problem", to_json(p)},
+          {"statistics", to_json(stats)},
+          {"interrupted", run.cancelled},
+          {"wall_seconds", wall_seconds}};
+}
+
+template <class S>
+Table trials_table(const std::vector<TrialResult>& trials) {
+  Table t;
+  t.columns.push_back({"trial", {}, {}, true});
+  t.columns.push_back({"outcome", {}, {}, false});
+  t.columns.push_back({"periods", {}, {}, true});
+  for (const char* name : S::state_names) t.columns.push_back({name, {}, {}, false});
+  for (const TrialResult& r : trials) {
+    t.columns[0].numbers.push_back(r.trial);
+    t.columns[1].strings.push_back(to_string(r.outcome));
+    t.columns[2].numbers.push_back(double(r.periods));
+    for (int i = 0; i < S::dim; ++i) t.columns[std::size_t(3 + i)].numbers.push_back(i < r.point.size() ? r.point[i] : 0.0);
+  }
+  return t;
+}
+
+// ---- frequency response -------------------------------------------------------------------------
+
 namespace {
-nlohmann::json special(const SpecialPoint& p, double f_n) {
+template <class S>
+nlohmann::json special(const SpecialPoint<S>& p, const ContinuationSettings& s) {
   nlohmann::json j = to_json(p.orbit);
   j["name"] = p.name;
-  j["Omega"] = p.omega;
-  j["f_hz"] = p.omega * f_n;
+  j[s.parameter] = p.value;
+  if (s.parameter == "Omega") j["f_hz"] = p.value * s.f_n;
   return j;
 }
 }  // namespace
 
-nlohmann::json to_json(const FrequencyResponse& r) {
+template <class S>
+nlohmann::json to_json(const FrequencyResponse<S>& r) {
   const ContinuationSettings& s = r.settings;
   nlohmann::json folds = nlohmann::json::array(), doublings = nlohmann::json::array();
-  for (const SpecialPoint& p : r.folds) folds.push_back(special(p, s.f_n));
-  for (const SpecialPoint& p : r.period_doublings) doublings.push_back(special(p, s.f_n));
+  for (const SpecialPoint<S>& p : r.folds) folds.push_back(special(p, s));
+  for (const SpecialPoint<S>& p : r.period_doublings) doublings.push_back(special(p, s));
   nlohmann::json j = {{"version", version},
                       {"model", to_json(r.model)},
                       {"method", "pseudo-arclength continuation of the phase-0 period map (RK4 with variational equations)"},
-                      {"settings", {{"omega_min", s.omega_min}, {"omega_max", s.omega_max}, {"initial_step", s.initial_step},
-                                    {"min_step", s.min_step}, {"max_step", s.max_step}, {"steps_per_period", s.steps_per_period},
-                                    {"tolerance", s.tolerance}, {"special_tolerance", s.special_tolerance}, {"f_n", s.f_n}}},
+                      {"settings", {{"parameter", s.parameter}, {"lower", s.lower}, {"upper", s.upper},
+                                    {"initial_step", s.initial_step}, {"min_step", s.min_step}, {"max_step", s.max_step},
+                                    {"steps_per_period", s.steps_per_period}, {"tolerance", s.tolerance},
+                                    {"special_tolerance", s.special_tolerance}, {"f_n", s.f_n}}},
                       {"points", r.points.size()},
                       {"complete", r.complete},
                       {"period_map_evaluations", r.period_map_evaluations},
                       {"folds", folds},
                       {"period_doublings", doublings}};
   if (r.folds.size() == 2) {
-    const double lo = std::min(r.folds[0].omega, r.folds[1].omega), hi = std::max(r.folds[0].omega, r.folds[1].omega);
-    j["bistable_range"] = {{"Omega", {lo, hi}}, {"f_hz", {lo * s.f_n, hi * s.f_n}}};
+    const double lo = std::min(r.folds[0].value, r.folds[1].value), hi = std::max(r.folds[0].value, r.folds[1].value);
+    j["bistable_range"] = {{s.parameter, {lo, hi}}};
+    if (s.parameter == "Omega") j["bistable_range"]["f_hz"] = {lo * s.f_n, hi * s.f_n};
   }
   return j;
 }
 
-void write_response_csv(std::ostream& out, const FrequencyResponse& r, const nlohmann::json& settings) {
-  out << "# frequency_response; settings: " << settings.dump() << "\n";
-  out << "Omega,f_hz,x0,v0,amplitude,max_abs_x,mu1_re,mu1_im,mu2_re,mu2_im,stability,floquet_type,branch\n";
-  out << std::setprecision(17);
-  for (const ResponsePoint& p : r.points) {
-    const PeriodicOrbit& o = p.orbit;
-    out << p.omega << ',' << p.omega * r.settings.f_n << ',' << o.y0[0] << ',' << o.y0[1] << ',' << o.amplitude << ','
-        << o.max_abs_x << ',' << o.multipliers[0].real() << ',' << o.multipliers[0].imag() << ','
-        << o.multipliers[1].real() << ',' << o.multipliers[1].imag() << ',' << to_string(o.stability) << ','
-        << to_string(o.type) << ',' << p.branch << '\n';
+template <class S>
+Table response_table(const FrequencyResponse<S>& r) {
+  const bool omega = r.settings.parameter == "Omega";
+  Table t;
+  auto add = [&](const std::string& name) {
+    t.columns.push_back({name, {}, {}, false});
+    return t.columns.size() - 1;
+  };
+  const std::size_t value = add(r.settings.parameter), hz = omega ? add("f_hz") : 0;
+  std::vector<std::size_t> point, mu_re, mu_im;
+  for (const char* name : S::state_names) point.push_back(add(std::string(name) + "0"));
+  const std::size_t amplitude = add("amplitude"), max_abs_x = add("max_abs_x");
+  for (int i = 0; i < S::dim; ++i) {
+    mu_re.push_back(add("mu" + std::to_string(i + 1) + "_re"));
+    mu_im.push_back(add("mu" + std::to_string(i + 1) + "_im"));
   }
+  const std::size_t stability = add("stability"), type = add("floquet_type"), branch = add("branch");
+  for (const ResponsePoint<S>& p : r.points) {
+    const PeriodicOrbit<S>& o = p.orbit;
+    t.columns[value].numbers.push_back(p.value);
+    if (omega) t.columns[hz].numbers.push_back(p.value * r.settings.f_n);
+    for (int i = 0; i < S::dim; ++i) {
+      t.columns[point[std::size_t(i)]].numbers.push_back(o.y0[i]);
+      t.columns[mu_re[std::size_t(i)]].numbers.push_back(o.multipliers[i].real());
+      t.columns[mu_im[std::size_t(i)]].numbers.push_back(o.multipliers[i].imag());
+    }
+    t.columns[amplitude].numbers.push_back(o.amplitude);
+    t.columns[max_abs_x].numbers.push_back(o.max_abs_x);
+    t.columns[stability].strings.push_back(to_string(o.stability));
+    t.columns[type].strings.push_back(to_string(o.type));
+    t.columns[branch].strings.push_back(p.branch);
+  }
+  return t;
 }
 
-void write_trials_csv(std::ostream& out, const std::vector<TrialResult>& trials, const nlohmann::json& settings) {
-  out << "# escape_mc trials; settings: " << settings.dump() << "\n";
-  out << "# periods: escape period (escaped), divergence period (diverged) or horizon (censored); x,v: section point then (diverged: the last one inside the bound)\n";
-  out << "trial,outcome,periods,x,v\n";
-  out << std::setprecision(17);
-  for (const TrialResult& t : trials)
-    out << t.trial << ',' << to_string(t.outcome) << ',' << t.periods << ',' << t.x << ',' << t.v << '\n';
+// ---- basins -------------------------------------------------------------------------------------
+
+template <class S>
+nlohmann::json to_json(const BasinResult<S>& r, const std::vector<PeriodicOrbit<S>>& orbits) {
+  const BasinSettings& s = r.settings;
+  nlohmann::json attractors = nlohmann::json::array(), legend = nlohmann::json::array(), fractions, counts;
+  for (std::size_t a = 0; a < r.attractors.size(); ++a) {
+    const BasinAttractor<S>& b = r.attractors[a];
+    attractors.push_back({{"label", a},
+                          {"name", b.name},
+                          {"phase0_point", vector_json(b.phase0_point)},
+                          {"section_point", vector_json(b.section_point)},
+                          {"capture_radius", b.capture_radius},
+                          {"capture_check", check_json(b.capture_check)}});
+    legend.push_back(b.name);
+  }
+  legend.push_back("diverged");
+  legend.push_back("undetermined");
+  for (std::size_t l = 0; l < r.fractions.size() && l < legend.size(); ++l) {
+    fractions[legend[l].get<std::string>()] = r.fractions[l];
+    counts[legend[l].get<std::string>()] = r.counts[l];
+  }
+  nlohmann::json all = nlohmann::json::array();
+  for (const PeriodicOrbit<S>& o : orbits) all.push_back(to_json(o));
+  auto axis = [](double lo, double hi, int n) {
+    return nlohmann::json{{"min", lo}, {"max", hi}, {"n", n}, {"step", (hi - lo) / (n - 1)}};
+  };
+  return {{"version", version},
+          {"model", to_json(r.model)},
+          {"settings",
+           {{"x_min", s.x_min}, {"x_max", s.x_max}, {"v_min", s.v_min}, {"v_max", s.v_max}, {"nx", s.nx}, {"nv", s.nv},
+            {"phase", s.phase}, {"section_phase", r.section_phase}, {"section_time", r.section_phase / r.model.Omega},
+            {"max_periods", s.max_periods}, {"steps_per_period", s.steps_per_period},
+            {"divergence_bound", s.divergence_bound}, {"threads", s.threads}, {"threads_used", r.threads},
+            {"slice", std::string("(") + S::state_names[0] + ", " + S::state_names[S::dof] + "), every other component 0"},
+            {"integrator", "classical RK4, fixed step, forcing tabulated per stage"}}},
+          {"labels", {{"dtype", "uint8"}, {"shape", {s.nv, s.nx}}, {"layout", "C order: row i is v[i], column j is x[j]"}}},
+          {"axes", {{"x", axis(s.x_min, s.x_max, s.nx)}, {"v", axis(s.v_min, s.v_max, s.nv)},
+                    {"formula", "x[j] = ((nx-1-j) x_min + j x_max) / (nx-1), likewise v[i]"}}},
+          {"attractors", attractors},
+          {"period_one_orbits", all},
+          {"legend", legend},
+          {"fractions", fractions},
+          {"counts", counts},
+          {"undetermined", r.undetermined()},
+          {"interrupted", r.cancelled},
+          {"seconds", r.seconds}};
 }
+
+// ---- quasipotential -----------------------------------------------------------------------------
 
 nlohmann::json to_json(const QuasipotentialSettings& s) {
   const ActionPlotSettings& a = s.action_plot;
@@ -145,7 +359,8 @@ nlohmann::json to_json(const QuasipotentialSettings& s) {
                       {"horizon_tolerance", d.horizon_tolerance}}}};
 }
 
-nlohmann::json to_json(const Quasipotential& q) {
+template <class S>
+nlohmann::json to_json(const Quasipotential<S>& q) {
   nlohmann::json j = {{"direction", to_string(q.direction)},
                       {"Omega", q.model.Omega},
                       {"barrier", q.barrier()},
@@ -178,11 +393,29 @@ nlohmann::json to_json(const BarrierFit& f) {
           {"fit", "weighted least squares of log lambda = log C - U / sigma^2, se(log lambda) = 1 / sqrt(events)"}};
 }
 
-void write_path_csv(std::ostream& out, const EscapePath& path, const nlohmann::json& settings) {
-  out << "# quasipotential path; settings: " << settings.dump() << "\n";
-  out << "t,x,v,u,action\n" << std::setprecision(17);
-  for (std::size_t i = 0; i < path.t.size(); ++i)
-    out << path.t[i] << ',' << path.x[i] << ',' << path.v[i] << ',' << path.u[i] << ',' << path.action[i] << '\n';
+Table path_table(const EscapePath& path) {
+  Table t;
+  t.columns = {{"t", path.t, {}, false}, {"x", path.x, {}, false}, {"v", path.v, {}, false},
+               {"u", path.u, {}, false}, {"action", path.action, {}, false}};
+  return t;
 }
+
+#define ESCAPADE_INSTANTIATE(M)                                                                                 \
+  template nlohmann::json to_json<M>(const M&);                                                                \
+  template M model_from_json<M>(const nlohmann::json&, const std::string&, M);                                  \
+  template nlohmann::json to_json<M>(const PeriodicOrbit<M>&);                                                 \
+  template nlohmann::json to_json<M>(const EscapeProblem<M>&);                                                 \
+  template nlohmann::json run_settings<M>(const EscapeProblem<M>&, const EnsembleSettings&, const StepGrid&, double); \
+  template EscapeStatistics run_statistics<M>(const EscapeProblem<M>&, const EnsembleSettings&, const EnsembleRun&,   \
+                                              double);                                                        \
+  template nlohmann::json ensemble_summary<M>(const EscapeProblem<M>&, const EnsembleSettings&, const EnsembleRun&,   \
+                                              double, double);                                                \
+  template Table trials_table<M>(const std::vector<TrialResult>&);                                             \
+  template nlohmann::json to_json<M>(const FrequencyResponse<M>&);                                             \
+  template Table response_table<M>(const FrequencyResponse<M>&);                                               \
+  template nlohmann::json to_json<M>(const BasinResult<M>&, const std::vector<PeriodicOrbit<M>>&);             \
+  template nlohmann::json to_json<M>(const Quasipotential<M>&);
+ESCAPADE_MODELS(ESCAPADE_INSTANTIATE)
+#undef ESCAPADE_INSTANTIATE
 
 }  // namespace escapade

@@ -1,6 +1,6 @@
 #include "escapade/mc/statistics.hpp"
 
-#include "escapade/rng/normal_stream.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -375,6 +375,22 @@ EscapeStatistics summarize(const std::vector<TrialResult>& trials, double tail_s
   s.lower_quartile = survival_quantile(km, 0.25, confidence);
   s.upper_quartile = survival_quantile(km, 0.75, confidence);
   s.rate = exponential_tail_rate(trials, tail_start, confidence);
+  return s;
+}
+
+double default_tail_start(double mu, std::int64_t periods) {
+  const double relaxation = mu < 1.0 ? -1.0 / std::log(mu) : double(periods);
+  return std::min(std::ceil(3.0 * relaxation), 0.5 * double(periods));
+}
+
+EscapeStatistics escape_statistics(const std::vector<TrialResult>& trials, const StatisticsSettings& o) {
+  require_trials(trials, "escape_statistics");
+  const double tail = o.tail_start >= 0.0 ? o.tail_start : default_tail_start(o.slowest_multiplier, o.horizon);
+  EscapeStatistics s = summarize(trials, tail, o.confidence);
+  s.survival = kaplan_meier(trials);
+  std::vector<double> grid;
+  for (int i = 0; i <= 100; ++i) grid.push_back(double(o.horizon) * i / 100.0);
+  s.resampled = resampled_survival(trials, grid, std::min<int>(o.bin_size, int(trials.size())), o.draws, o.seed);
   return s;
 }
 

@@ -71,7 +71,7 @@ using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixFree>;
 using LinearSolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverFree>;
 using CvodePtr = std::unique_ptr<void, CvodeFree>;
 
-Eigen::Map<State> view(N_Vector v) { return Eigen::Map<State>(N_VGetArrayPointer(v)); }
+Eigen::Map<Vector2> view(N_Vector v) { return Eigen::Map<Vector2>(N_VGetArrayPointer(v)); }
 
 // The ODE in an integration variable s with t = scale * s: dy/ds = scale f(scale s, y). scale = 1
 // is physical time; scale = 1 / Omega is the phase tau = Omega t, where the forcing is F cos(tau).
@@ -81,8 +81,8 @@ struct Problem {
   std::string last_message;  // CVODES's last error text, for the exception
   bool ran_away = false;     // the state passed runaway_bound
 
-  State rate(double s, const State& y) const { return scale * model.drift(scale * s, y); }
-  Matrix2 jacobian(double s, const State& y) const { return scale * model.jacobian(scale * s, y); }
+  Vector2 rate(double s, const Vector2& y) const { return scale * drift(model, scale * s, y); }
+  Matrix2 jacobian(double s, const Vector2& y) const { return scale * model.jacobian(scale * s, y); }
 };
 
 // Beyond this |x| or |v| a trajectory has escaped: a softening oscillator blows up in finite time,
@@ -91,7 +91,7 @@ constexpr double runaway_bound = 1e6;
 
 int rhs(sunrealtype s, N_Vector y, N_Vector ydot, void* data) {
   auto& p = *static_cast<Problem*>(data);
-  const State state = view(y);
+  const Vector2 state = view(y);
   if (!(state.cwiseAbs().maxCoeff() < runaway_bound)) {
     p.ran_away = true;
     return -1;  // unrecoverable: CVode returns CV_RHSFUNC_FAIL at once
@@ -112,7 +112,7 @@ int jacobian(sunrealtype s, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vec
 int sensitivity_rhs(int, sunrealtype s, N_Vector y, N_Vector, int parameter, N_Vector ys, N_Vector ysdot,
                     void* data, N_Vector, N_Vector) {
   const Problem& p = *static_cast<const Problem*>(data);
-  const State state = view(y);
+  const Vector2 state = view(y);
   view(ysdot) = p.jacobian(s, state) * view(ys);
   if (parameter == 2) view(ysdot) -= p.rate(s, state) / p.model.Omega;
   return 0;
@@ -126,7 +126,7 @@ void keep_message(int, const char*, const char* function, char* message, void* d
 // makes the solver memory be freed first and the context last.
 class Integrator {
  public:
-  Integrator(const Duffing& model, double scale, const State& y0, double s0, const CvodesOptions& options)
+  Integrator(const Duffing& model, double scale, const Vector2& y0, double s0, const CvodesOptions& options)
       : options_(options) {
     problem_.model = model;
     problem_.scale = scale;
@@ -153,7 +153,7 @@ class Integrator {
     for (int i = 0; i < count; ++i) {
       sensitivities_.emplace_back(require(N_VClone(y_.get()), "N_VClone"));
       raw_sensitivities_.push_back(sensitivities_.back().get());
-      view(raw_sensitivities_.back()) = i < 2 ? State(State::Unit(i)) : State(State::Zero());
+      view(raw_sensitivities_.back()) = i < 2 ? Vector2(Vector2::Unit(i)) : Vector2(Vector2::Zero());
     }
     void* mem = memory_.get();
     check(CVodeSensInit1(mem, count, CV_STAGGERED, sensitivity_rhs, raw_sensitivities_.data()),
@@ -165,7 +165,7 @@ class Integrator {
   }
 
   // Integrates to s1 exactly (a stop time, not interpolation) and returns the state there.
-  State advance_to(double s1) {
+  Vector2 advance_to(double s1) {
     void* mem = memory_.get();
     check(CVodeSetStopTime(mem, s1), "CVodeSetStopTime");
     sunrealtype reached = 0.0;
@@ -180,7 +180,7 @@ class Integrator {
     return view(y_.get());
   }
 
-  State sensitivity(int i) const { return view(raw_sensitivities_.at(i)); }
+  Vector2 sensitivity(int i) const { return view(raw_sensitivities_.at(i)); }
 
  private:
   void check(int flag, const char* call) const { throw_on_failure(flag, call, problem_.last_message); }
@@ -205,8 +205,8 @@ Eigen::Vector2cd sorted_multipliers(const Matrix2& monodromy) {
   return mu;
 }
 
-PeriodicOrbit describe_cvodes_orbit(const Duffing& model, const State& y0, const CvodesFlow& map) {
-  PeriodicOrbit orbit = describe_orbit(model, y0);  // RK4, for amplitude and max_abs_x only
+PeriodicOrbit<Duffing> describe_cvodes_orbit(const Duffing& model, const Vector2& y0, const CvodesFlow& map) {
+  PeriodicOrbit<Duffing> orbit = describe_orbit(model, y0);  // RK4, for amplitude and max_abs_x only
   orbit.monodromy = map.phi;
   orbit.multipliers = sorted_multipliers(map.phi);
   orbit.stability = classify(orbit.multipliers);
@@ -216,13 +216,13 @@ PeriodicOrbit describe_cvodes_orbit(const Duffing& model, const State& y0, const
 
 // Step-size selection jitters the adaptive period map at about rtol |y|, so Newton may stall
 // above the RK4 shooter's tolerance; below this floor a stalled iterate is as good as it gets.
-double noise_floor(const CvodesOptions& options, const State& y) {
+double noise_floor(const CvodesOptions& options, const Vector2& y) {
   return 10.0 * options.rtol * std::max(1.0, y.norm());
 }
 
 // The smallest-residual iterate at the noise floor, returned if Newton stalls there.
 struct BestIterate {
-  State y;
+  Vector2 y;
   CvodesFlow map;
   double residual = std::numeric_limits<double>::infinity();
   int visits = 0;  // iterations that reached the floor
@@ -230,7 +230,7 @@ struct BestIterate {
 
 }  // namespace
 
-CvodesFlow cvodes_period_map(const Duffing& model, const State& y0, double phase, int periods,
+CvodesFlow cvodes_period_map(const Duffing& model, const Vector2& y0, double phase, int periods,
                              bool omega_sensitivity, const CvodesOptions& options) {
   if (periods < 1) throw std::invalid_argument("cvodes_period_map: periods must be at least 1");
   Integrator integrator(model, 1.0 / model.Omega, y0, phase, options);
@@ -240,22 +240,22 @@ CvodesFlow cvodes_period_map(const Duffing& model, const State& y0, double phase
   result.phi.col(0) = integrator.sensitivity(0);
   result.phi.col(1) = integrator.sensitivity(1);
   result.d_omega = omega_sensitivity ? integrator.sensitivity(2)
-                                     : State::Constant(std::numeric_limits<double>::quiet_NaN());
+                                     : Vector2::Constant(std::numeric_limits<double>::quiet_NaN());
   return result;
 }
 
-State cvodes_flow(const Duffing& model, const State& y0, double t0, double t1, const CvodesOptions& options) {
+Vector2 cvodes_flow(const Duffing& model, const Vector2& y0, double t0, double t1, const CvodesOptions& options) {
   if (t1 == t0) return y0;  // CVODES refuses a zero-length interval
   Integrator integrator(model, 1.0, y0, t0, options);
   return integrator.advance_to(t1);
 }
 
-std::optional<PeriodicOrbit> shoot_cvodes(const Duffing& model, State y, const CvodesOptions& options) {
+std::optional<PeriodicOrbit<Duffing>> shoot_cvodes(const Duffing& model, Vector2 y, const CvodesOptions& options) {
   const ShootingOptions newton;  // the RK4 shooter's iteration limit and residual tolerance
   constexpr int stalled = 3;     // iterations at the noise floor without reaching the tolerance
   BestIterate best;
-  auto orbit_at = [&](const State& y0, const CvodesFlow& map, int it) {
-    PeriodicOrbit orbit = describe_cvodes_orbit(model, y0, map);
+  auto orbit_at = [&](const Vector2& y0, const CvodesFlow& map, int it) {
+    PeriodicOrbit<Duffing> orbit = describe_cvodes_orbit(model, y0, map);
     orbit.newton_iterations = it;
     return orbit;
   };
@@ -266,14 +266,14 @@ std::optional<PeriodicOrbit> shoot_cvodes(const Duffing& model, State y, const C
     } catch (const IntegrationFailure&) {
       return std::nullopt;  // the guess lies beyond the barrier and the flow blows up
     }
-    const State g = map.y - y;
+    const Vector2 g = map.y - y;
     if (!g.allFinite()) return std::nullopt;
     if (g.norm() < newton.tolerance) return orbit_at(y, map, it);
     if (g.norm() < noise_floor(options, y)) {
       if (g.norm() < best.residual) best = BestIterate{y, map, g.norm(), best.visits};
       if (++best.visits == stalled) return orbit_at(best.y, best.map, it);
     }
-    const State dy = (map.phi - Matrix2::Identity()).fullPivLu().solve(-g);
+    const Vector2 dy = (map.phi - Matrix2::Identity()).fullPivLu().solve(-g);
     // Damped step, as in shoot: the softening oscillator's period map is steep far from an orbit.
     y += std::min(1.0, 0.5 / std::max(dy.norm(), 1e-300)) * dy;
   }

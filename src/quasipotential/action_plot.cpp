@@ -1,5 +1,6 @@
 // Method 1, the action plot: characteristics launched from the linearised unstable manifold of the
 // start orbit, stopped where they first leave the start basin; the least action found there is U.
+#include "escapade/core/ode/rk4.hpp"
 #include "escapade/quasipotential/quasipotential.hpp"
 
 #include <Eigen/Cholesky>
@@ -16,29 +17,18 @@ namespace escapade {
 
 namespace {
 
-// A point of a characteristic: state, momentum, action accumulated since launch.
+// A point of a characteristic: state, momentum, action accumulated since launch; one RK4 state.
 struct Point {
-  State y, p;
+  Vector2 y, p;
   double action = 0.0;
+  friend Point operator+(const Point& a, const Point& b) { return {a.y + b.y, a.p + b.p, a.action + b.action}; }
+  friend Point operator*(double c, const Point& a) { return {c * a.y, c * a.p, c * a.action}; }
 };
 
 // x' = f + Q p, p' = -A^T p, S' = 1/2 p^T Q p: Hamilton's equations of H = p . f + 1/2 p^T Q p.
 Point rates(const NoisySystem& s, double t, const Point& z) {
-  const State qp = s.noise.cwiseProduct(z.p);
+  const Vector2 qp = s.noise.cwiseProduct(z.p);
   return Point{s.drift(t, z.y) + qp, -s.jacobian(t, z.y).transpose() * z.p, 0.5 * z.p.dot(qp)};
-}
-
-Point rk4(const NoisySystem& s, double t, const Point& z, double h) {
-  auto plus = [](const Point& a, double c, const Point& b) {
-    return Point{a.y + c * b.y, a.p + c * b.p, a.action + c * b.action};
-  };
-  const Point k1 = rates(s, t, z);
-  const Point k2 = rates(s, t + 0.5 * h, plus(z, 0.5 * h, k1));
-  const Point k3 = rates(s, t + 0.5 * h, plus(z, 0.5 * h, k2));
-  const Point k4 = rates(s, t + h, plus(z, h, k3));
-  return Point{z.y + (h / 6.0) * (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y),
-               z.p + (h / 6.0) * (k1.p + 2.0 * k2.p + 2.0 * k3.p + k4.p),
-               z.action + (h / 6.0) * (k1.action + 2.0 * k2.action + 2.0 * k3.action + k4.action)};
 }
 
 // Integrates over `duration` in steps no longer than h_max; records every step into `path`.
@@ -46,7 +36,7 @@ Point advance(const NoisySystem& s, double t, Point z, double duration, double h
   const int n = std::max(1, int(std::ceil(duration / h_max - 1e-9)));
   const double h = duration / n;
   for (int k = 0; k < n; ++k) {
-    z = rk4(s, t + h * k, z, h);
+    z = rk4_step([&s](double tau, const Point& w) { return rates(s, tau, w); }, t + h * k, z, h);
     if (path) {
       path->t.push_back(t + h * (k + 1));
       path->x.push_back(z.y[0]);
@@ -66,13 +56,13 @@ double wrap(double angle) {
 
 }  // namespace
 
-double launch_action(const NoisySystem& s, const State& phase0_point, const StartBasin& in_start_basin,
+double launch_action(const NoisySystem& s, const Vector2& phase0_point, const StartBasin& in_start_basin,
                      double launch_angle, double launch_phase, const ActionPlotSettings& settings,
                      EscapePath* path) {
   const double t0 = wrap(launch_phase) / (2.0 * pi) * s.period, h_max = s.period / settings.steps_per_period;
   const OrbitFrame frame = orbit_frame(s, phase0_point, t0);
   const Matrix2 l = frame.sigma.llt().matrixL();
-  const State dx = std::sqrt(2.0 * settings.launch_level) * (l * State(std::cos(launch_angle), std::sin(launch_angle)));
+  const Vector2 dx = std::sqrt(2.0 * settings.launch_level) * (l * Vector2(std::cos(launch_angle), std::sin(launch_angle)));
   Point z{frame.point + dx, frame.sigma.llt().solve(dx), settings.launch_level};
   if (path) {
     *path = EscapePath{};
@@ -115,7 +105,7 @@ double launch_action(const NoisySystem& s, const State& phase0_point, const Star
   return std::numeric_limits<double>::infinity();
 }
 
-ActionPlotResult action_plot(const NoisySystem& s, const State& phase0_point, const StartBasin& in_start_basin,
+ActionPlotResult action_plot(const NoisySystem& s, const Vector2& phase0_point, const StartBasin& in_start_basin,
                              const ActionPlotSettings& settings) {
   if (settings.steps_per_period < 4 || settings.angles < 1 || settings.phases < 1 || settings.max_periods < 1 ||
       !(settings.launch_level > 0.0) || !(settings.phase_range > 0.0) || settings.refine_seeds < 0 || settings.refine_evaluations < 1 || settings.bisections < 0)

@@ -7,6 +7,7 @@
 // methods such as L-BFGS cannot absorb. The transition's slide along the horizon is a soft mode
 // that still takes Newton tens to hundreds of steps per horizon. NLopt minimises over the one
 // remaining variable, the start phase.
+#include "escapade/core/ode/rk4.hpp"
 #include "escapade/quasipotential/quasipotential.hpp"
 
 #include <Eigen/SparseCholesky>
@@ -29,13 +30,9 @@ struct OrbitTable {
   double operator()(std::size_t k) const { return x[k % x.size()]; }
 };
 
-OrbitTable tabulate(const Oscillator& o, State y, double t0, int m) {
-  auto f = [&](double t, const State& z) { return State(z[1], o.acceleration(t, z[0], z[1]).a); };
-  auto step = [&](double t, State& z, double h) {
-    const State k1 = f(t, z), k2 = f(t + 0.5 * h, z + 0.5 * h * k1), k3 = f(t + 0.5 * h, z + 0.5 * h * k2),
-                k4 = f(t + h, z + h * k3);
-    z += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  };
+OrbitTable tabulate(const Oscillator& o, Vector2 y, double t0, int m) {
+  auto f = [&](double t, const Vector2& z) { return Vector2(z[1], o.acceleration(t, z[0], z[1]).a); };
+  auto step = [&](double t, Vector2& z, double h) { z = rk4_step(f, t, z, h); };
   const double h = o.period / m;
   const int n = std::max(1, int(std::ceil(t0 / h * 4.0)));
   for (int k = 0; k < n; ++k) step(t0 * k / n, y, t0 / n);
@@ -169,7 +166,7 @@ std::vector<double> refine(const std::vector<double>& x, int factor) {
 
 }  // namespace
 
-MinimumActionResult minimum_action(const Oscillator& o, const State& start_point, const State& end_point,
+MinimumActionResult minimum_action(const Oscillator& o, const Vector2& start_point, const Vector2& end_point,
                                    const MinimumActionSettings& settings) {
   const int m_fine = settings.steps_per_period, m_coarse = settings.coarse_steps_per_period;
   if (m_coarse < 16 || m_fine < 2 * m_coarse || m_fine % (2 * m_coarse) != 0 || settings.initial_periods < 2 ||

@@ -1,5 +1,5 @@
-// The systems the minimum-action methods accept, built from the paper's model, and the periodic
-// Lyapunov solution along the start orbit that launches method 1.
+// The periodic Lyapunov solution along the start orbit that launches method 1.
+#include "escapade/core/ode/rk4.hpp"
 #include "escapade/quasipotential/quasipotential.hpp"
 
 #include <Eigen/Dense>
@@ -9,62 +9,28 @@
 
 namespace escapade {
 
-NoisySystem noisy_system(const Duffing& model) {
-  NoisySystem s;
-  s.period = model.period();
-  s.drift = [model](double t, const State& y) { return model.drift(t, y); };
-  s.jacobian = [model](double t, const State& y) { return model.jacobian(t, y); };
-  s.noise = State(0.0, 1.0);
-  return s;
-}
-
-Oscillator oscillator(const Duffing& model) {
-  Oscillator o;
-  o.period = model.period();
-  o.acceleration = [model](double t, double x, double v) {
-    Acceleration a;
-    a.a = model.acceleration(x, v, model.forcing(t));
-    a.a_x = -model.alpha - 3.0 * model.beta * x * x;
-    a.a_v = -model.eta;
-    a.a_xx = -6.0 * model.beta * x;
-    return a;
-  };
-  return o;
-}
-
 namespace {
 
+// The orbit with Phi (Phi' = A Phi) and Sigma (Sigma' = A Sigma + Sigma A^T + Q), as one RK4 state.
 struct Frame {
-  State y;
+  Vector2 y;
   Matrix2 phi, sigma;
+  friend Frame operator+(const Frame& a, const Frame& b) { return {a.y + b.y, a.phi + b.phi, a.sigma + b.sigma}; }
+  friend Frame operator*(double c, const Frame& a) { return {c * a.y, c * a.phi, c * a.sigma}; }
 };
 
-// RK4 of the orbit with Phi' = A Phi and Sigma' = A Sigma + Sigma A^T + Q over [t0, t0 + n h].
-Frame integrate_frame(const NoisySystem& s, Frame f, double t0, double h, int n) {
+Frame integrate_frame(const NoisySystem& s, const Frame& f, double t0, double h, int n) {
   const Matrix2 q = s.noise.asDiagonal();
   auto rates = [&](double t, const Frame& g) {
     const Matrix2 a = s.jacobian(t, g.y);
     return Frame{s.drift(t, g.y), a * g.phi, a * g.sigma + g.sigma * a.transpose() + q};
   };
-  auto plus = [](const Frame& a, double c, const Frame& b) {
-    return Frame{a.y + c * b.y, a.phi + c * b.phi, a.sigma + c * b.sigma};
-  };
-  for (int k = 0; k < n; ++k) {
-    const double t = t0 + h * k;
-    const Frame k1 = rates(t, f);
-    const Frame k2 = rates(t + 0.5 * h, plus(f, 0.5 * h, k1));
-    const Frame k3 = rates(t + 0.5 * h, plus(f, 0.5 * h, k2));
-    const Frame k4 = rates(t + h, plus(f, h, k3));
-    f.y += (h / 6.0) * (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y);
-    f.phi += (h / 6.0) * (k1.phi + 2.0 * k2.phi + 2.0 * k3.phi + k4.phi);
-    f.sigma += (h / 6.0) * (k1.sigma + 2.0 * k2.sigma + 2.0 * k3.sigma + k4.sigma);
-  }
-  return f;
+  return rk4_steps(rates, t0, f, h, n);
 }
 
 }  // namespace
 
-OrbitFrame orbit_frame(const NoisySystem& s, const State& phase0_point, double t, int steps_per_period) {
+OrbitFrame orbit_frame(const NoisySystem& s, const Vector2& phase0_point, double t, int steps_per_period) {
   if (!(t >= 0.0 && t < s.period)) throw std::invalid_argument("orbit_frame needs 0 <= t < period");
   if (steps_per_period < 1) throw std::invalid_argument("steps_per_period must be positive");
   const double h = s.period / steps_per_period;

@@ -107,20 +107,20 @@ FitResult fit_analytic(const SweepData& d, double beta_start, double F0_start) {
   f.std_errors = standard_errors(J, ssr);
   f.cost = std::sqrt(ssr);
   f.rms = std::sqrt(ssr / double(d.omega.size()));
-  f.model = Duffing{x[1], 1.0, x[0], x[1], Duffing{}.Omega};  // eta = F0
+  f.model = Duffing{{x[1], 1.0, x[0], x[1], Duffing{}.Omega}};  // eta = F0
   return f;
 }
 
 std::vector<double> numerical_residuals(const SweepData& d, const Duffing& model) {
   const auto [lo, hi] = std::minmax_element(d.omega.begin(), d.omega.end());
   ContinuationSettings s;
-  s.omega_min = std::max(0.05, *lo - 0.05);
-  s.omega_max = *hi + 0.05;
+  s.lower = std::max(0.05, *lo - 0.05);
+  s.upper = *hi + 0.05;
   s.steps_per_period = 256;
   s.tolerance = 1e-9;
   s.max_points = 4000;
   std::vector<double> failed(d.omega.size() + d.jumps.size(), 10.0);
-  FrequencyResponse r;
+  FrequencyResponse<Duffing> r;
   try {
     r = continue_frequency_response(model, s);
   } catch (const std::exception&) {
@@ -131,14 +131,14 @@ std::vector<double> numerical_residuals(const SweepData& d, const Duffing& model
   // a fold the high one; a curve without folds serves both.
   struct Node {
     double omega, amplitude;
-    State y0;
+    Vector2 y0;
     bool operator<(const Node& o) const { return omega < o.omega; }
   };
   std::vector<Node> high, low;
-  for (const ResponsePoint& p : r.points) {
+  for (const ResponsePoint<Duffing>& p : r.points) {
     if (p.orbit.stability != Stability::stable) continue;
     const bool past_fold = p.branch != r.points.front().branch;
-    const Node n{p.omega, p.orbit.amplitude, p.orbit.y0};
+    const Node n{p.value, p.orbit.amplitude, p.orbit.y0};
     if (past_fold || r.folds.empty()) high.push_back(n);
     if (!past_fold) low.push_back(n);
   }
@@ -157,7 +157,7 @@ std::vector<double> numerical_residuals(const SweepData& d, const Duffing& model
       res[i] = std::hypot(end.amplitude - A, 10.0 * (w - end.omega));
       continue;
     }
-    const auto it = std::lower_bound(branch.begin(), branch.end(), Node{w, 0.0, State::Zero()});
+    const auto it = std::lower_bound(branch.begin(), branch.end(), Node{w, 0.0, Vector2::Zero()});
     const std::size_t k = std::max<std::size_t>(1, std::size_t(it - branch.begin()));
     const Node &a = branch[k - 1], &b = branch[k];
     const double t = b.omega > a.omega ? (w - a.omega) / (b.omega - a.omega) : 0.0;
@@ -165,7 +165,7 @@ std::vector<double> numerical_residuals(const SweepData& d, const Duffing& model
     // residual then carries no interpolation error.
     Duffing at = model;
     at.Omega = w;
-    const auto orbit = shoot(at, (1 - t) * a.y0 + t * b.y0, {256, 12, 1e-10});
+    const auto orbit = shoot(at, Vector2((1 - t) * a.y0 + t * b.y0), {256, 12, 1e-10});
     res[i] = (orbit ? orbit->amplitude : (1 - t) * a.amplitude + t * b.amplitude) - A;
   }
   // Each jump seen in a sweep brackets the model's fold: the end of the branch it jumped off,
@@ -203,13 +203,13 @@ FitResult fit_numerical(const SweepData& d, const Duffing& start, int max_evalua
     int evaluations;
   } ctx{&d, start.alpha, 0};
   auto model_at = [&](const std::vector<double>& x) {
-    return Duffing{std::exp(x[2]), start.alpha, x[0], std::exp(x[1]), start.Omega};
+    return Duffing{{std::exp(x[2]), start.alpha, x[0], std::exp(x[1]), start.Omega}};
   };
   opt.set_min_objective(
       [](const std::vector<double>& x, std::vector<double>&, void* p) {
         auto& c = *static_cast<Context*>(p);
         ++c.evaluations;
-        return sum_of_squares(numerical_residuals(*c.data, Duffing{std::exp(x[2]), c.alpha, x[0], std::exp(x[1]), 0.9}));
+        return sum_of_squares(numerical_residuals(*c.data, Duffing{{std::exp(x[2]), c.alpha, x[0], std::exp(x[1]), 0.9}}));
       },
       &ctx);
   // The analytic step's eta = F0 puts the peak amplitude near F0 / (eta Omega), which for a
@@ -233,8 +233,8 @@ FitResult fit_numerical(const SweepData& d, const Duffing& start, int max_evalua
     const double h = 1e-4 * std::max(std::fabs(f.values[k]), 1e-6);
     up[k] += h;
     down[k] -= h;
-    const auto ru = numerical_residuals(d, Duffing{up[2], start.alpha, up[0], up[1], start.Omega});
-    const auto rd = numerical_residuals(d, Duffing{down[2], start.alpha, down[0], down[1], start.Omega});
+    const auto ru = numerical_residuals(d, Duffing{{up[2], start.alpha, up[0], up[1], start.Omega}});
+    const auto rd = numerical_residuals(d, Duffing{{down[2], start.alpha, down[0], down[1], start.Omega}});
     for (std::size_t i = 0; i < r0.size(); ++i) J(Eigen::Index(i), k) = (ru[i] - rd[i]) / (2 * h);
   }
   ssr = sum_of_squares(r0);

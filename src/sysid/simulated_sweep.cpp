@@ -1,8 +1,9 @@
 #include "escapade/sysid/simulated_sweep.hpp"
 
-#include "escapade/continuation/analytic.hpp"
+#include "escapade/models/duffing_analytic.hpp"
 #include "escapade/continuation/frequency_response.hpp"
-#include "escapade/orbit/shooting.hpp"
+#include "escapade/core/ode/rk4.hpp"
+#include "escapade/core/sde/steppers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -77,13 +78,13 @@ void validate(const SweepSettings& s) {
 }
 
 struct LabelledOrbit {
-  PeriodicOrbit orbit;
+  PeriodicOrbit<Duffing> orbit;
   std::string branch;
 };
 
 // The orbits where the continued curve crosses omega, with the curve's branch label, shot at
 // omega (a cheaper grid than the default: the labels need the section points only).
-std::vector<LabelledOrbit> labelled_orbits(const FrequencyResponse& curve, double omega) {
+std::vector<LabelledOrbit> labelled_orbits(const FrequencyResponse<Duffing>& curve, double omega) {
   Duffing at = curve.model;
   at.Omega = omega;
   ShootingOptions options;
@@ -91,17 +92,17 @@ std::vector<LabelledOrbit> labelled_orbits(const FrequencyResponse& curve, doubl
   options.tolerance = 1e-10;
   std::vector<LabelledOrbit> found;
   for (std::size_t i = 1; i < curve.points.size(); ++i) {
-    const ResponsePoint &a = curve.points[i - 1], &b = curve.points[i];
-    if ((a.omega - omega) * (b.omega - omega) > 0.0 || a.omega == b.omega) continue;
-    const double w = (omega - a.omega) / (b.omega - a.omega);
-    const auto orbit = shoot(at, (1 - w) * a.orbit.y0 + w * b.orbit.y0, options);
+    const ResponsePoint<Duffing> &a = curve.points[i - 1], &b = curve.points[i];
+    if ((a.value - omega) * (b.value - omega) > 0.0 || a.value == b.value) continue;
+    const double w = (omega - a.value) / (b.value - a.value);
+    const auto orbit = shoot(at, Vector2((1 - w) * a.orbit.y0 + w * b.orbit.y0), options);
     if (!orbit) continue;
     if (std::any_of(found.begin(), found.end(), [&](const LabelledOrbit& o) { return (o.orbit.y0 - orbit->y0).norm() < 1e-7; }))
       continue;
     std::string label = a.branch;
     if (a.branch != b.branch) {  // the segment through a fold: the label of the stable or unstable side it matches
       const bool stable = orbit->stability == Stability::stable;
-      const ResponsePoint& pick = (a.branch == "saddle") == stable ? b : a;
+      const ResponsePoint<Duffing>& pick = (a.branch == "saddle") == stable ? b : a;
       label = pick.branch;
     }
     found.push_back({*orbit, label});
@@ -129,27 +130,24 @@ std::vector<SweepSample> simulate_sweep(const Duffing& model, const SweepSetting
   ContinuationSettings cs;
   const double resonance = std::sqrt(std::max(model.alpha, 1e-12));
   const double omega_low = s.f_low_hz / s.f_n, omega_high = s.f_high_hz / s.f_n;
-  cs.omega_min = 0.75 * std::min(omega_low, resonance);
+  cs.lower = 0.75 * std::min(omega_low, resonance);
   double top = std::max(omega_high, resonance);
   if (model.beta != 0.0 && model.alpha > 0.0 && model.eta > 0.0)
-    for (double f : harmonic_balance_folds(model, cs.omega_min, 3.0 * top).omega) top = std::max(top, f);
-  cs.omega_max = 1.1 * top;
+    for (double f : harmonic_balance_folds(model, cs.lower, 3.0 * top).omega) top = std::max(top, f);
+  cs.upper = 1.1 * top;
   cs.steps_per_period = 256;
   cs.tolerance = 1e-9;
   cs.f_n = s.f_n;
   Duffing start = model;
   start.Omega = omega_low;
-  const FrequencyResponse curve = continue_frequency_response(start, cs);
+  const FrequencyResponse<Duffing> curve = continue_frequency_response(start, cs);
   std::vector<std::vector<LabelledOrbit>> orbits(static_cast<std::size_t>(n));
   std::vector<bool> have(static_cast<std::size_t>(n), false);
 
-  // Forcing on the half-step grid of one period, the same for every Omega.
-  std::vector<double> forcing(std::size_t(2 * spp + 1));
-  for (int j = 0; j <= 2 * spp; ++j) forcing[std::size_t(j)] = model.F * std::cos(pi * j / spp);
-
   NormalSequence model_noise(s.seed, 0, Stream::sde, s.sigma > 0.0 ? std::uint64_t(spp) : 1);
   std::uint64_t period_count = 0;  // periods run so far, over the whole sweep: the noise counter
-  double x = 0.0, v = 0.0, previous_omega = 0.0;
+  Vector2 y = Vector2::Zero();
+  double previous_omega = 0.0;
   std::vector<SweepSample> samples;
   samples.reserve(std::size_t(2 * n));
   for (int order = 0; order < 2 * n; ++order) {
@@ -170,29 +168,27 @@ std::vector<SweepSample> simulate_sweep(const Duffing& model, const SweepSetting
       const bool measure = p >= s.settle_periods, ramping = p < ramp;
       const double phi0 = 2.0 * pi * p;
       auto inverse_omega = [&](double phi) { return ramping ? 1.0 / (omega_from + ramp_rate * phi) : 1.0 / omega_to; };
+      // The drift in phi at the phase `local` within the period.
+      auto rate = [&](double local, const Vector2& z) {
+        double forcing;
+        m.forcing(local, &forcing);
+        Vector2 dz;
+        m.rates(&forcing, z, dz);
+        return Vector2(dz * inverse_omega(phi0 + local));
+      };
       for (int k = 0; k < spp; ++k) {
-        if (measure) harmonic += x * std::polar(1.0, -2.0 * pi * k / spp);
-        const double phi = phi0 + hphi * k;
+        if (measure) harmonic += y[0] * std::polar(1.0, -2.0 * pi * k / spp);
+        const double local = hphi * k;
         if (s.sigma > 0.0) {
           const double z = model_noise.next();  // step k of period period_count: the draws run in order
-          const double dt = hphi * inverse_omega(phi);
-          v += m.acceleration(x, v, forcing[std::size_t(2 * k)]) * dt + s.sigma * std::sqrt(dt) * z;
-          x += v * dt;
+          double forcing;
+          m.forcing(local, &forcing);
+          SemiImplicitEulerMaruyama<Duffing>(m, hphi * inverse_omega(phi0 + local), s.sigma).step(&forcing, &forcing, y, &z, 1);
         } else {
-          const double w0 = inverse_omega(phi), wh = inverse_omega(phi + 0.5 * hphi), w1 = inverse_omega(phi + hphi);
-          const double f0 = forcing[std::size_t(2 * k)], fh = forcing[std::size_t(2 * k + 1)], f1 = forcing[std::size_t(2 * k + 2)];
-          const double k1x = v * w0, k1v = m.acceleration(x, v, f0) * w0;
-          const double x2 = x + 0.5 * hphi * k1x, v2 = v + 0.5 * hphi * k1v;
-          const double k2x = v2 * wh, k2v = m.acceleration(x2, v2, fh) * wh;
-          const double x3 = x + 0.5 * hphi * k2x, v3 = v + 0.5 * hphi * k2v;
-          const double k3x = v3 * wh, k3v = m.acceleration(x3, v3, fh) * wh;
-          const double x4 = x + hphi * k3x, v4 = v + hphi * k3v;
-          const double k4x = v4 * w1, k4v = m.acceleration(x4, v4, f1) * w1;
-          x += (hphi / 6.0) * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
-          v += (hphi / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+          y = rk4_step(rate, local, y, hphi);
         }
       }
-      if (!std::isfinite(x) || !std::isfinite(v) || std::fabs(x) > 10.0 * std::max(1.0, std::min(model.barrier(), 1e300)))
+      if (!y.allFinite() || std::fabs(y[0]) > 10.0 * std::max(1.0, std::min(model.barrier(), 1e300)))
         throw std::runtime_error("simulate_sweep: the response ran away at f = " + number(f) + " Hz");
     }
     previous_omega = m.Omega;
@@ -202,7 +198,7 @@ std::vector<SweepSample> simulate_sweep(const Duffing& model, const SweepSetting
       orbits[std::size_t(index)] = labelled_orbits(curve, m.Omega);
       have[std::size_t(index)] = true;
     }
-    const State here(x, v);
+    const Vector2& here = y;
     const LabelledOrbit* nearest = nullptr;
     int stable = 0;
     for (const LabelledOrbit& o : orbits[std::size_t(index)])

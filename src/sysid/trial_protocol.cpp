@@ -1,6 +1,8 @@
 #include "escapade/sysid/trial_protocol.hpp"
 
 #include "escapade/continuation/frequency_response.hpp"
+#include "escapade/core/ode/rk4.hpp"
+#include "escapade/core/sde/steppers.hpp"
 #include "escapade/sysid/simulated_sweep.hpp"  // NormalSequence
 
 #include <algorithm>
@@ -120,7 +122,7 @@ ProtocolRun simulate_trial_protocol(const Duffing& model, const ProtocolSettings
     Duffing hold = model;
     hold.Omega = schedule.omega1;
     std::vector<double> stable;
-    for (const PeriodicOrbit& o : continued_orbits(hold))
+    for (const PeriodicOrbit<Duffing>& o : continued_orbits(hold))
       if (o.stability == Stability::stable) stable.push_back(o.amplitude);
     std::sort(stable.begin(), stable.end());
     if (stable.size() >= 2) {
@@ -186,7 +188,12 @@ ProtocolRun simulate_trial_protocol(const Duffing& model, const ProtocolSettings
     while (n + 1 == sample_step) record(n + 1, x);
   };
 
-  // Noise-free steps: RK4 on the half-step phase grid.
+  // Noise-free steps: RK4 on the half-step phase grid, its stages at local times 0, h/2, h.
+  Vector2 y(x, v);
+  auto sync = [&] {
+    x = y[0];
+    v = y[1];
+  };
   {
     PhaseClock clock(schedule, half, 0);
     const std::int64_t end = std::min(steps, first_noisy);
@@ -196,26 +203,25 @@ ProtocolRun simulate_trial_protocol(const Duffing& model, const ProtocolSettings
       const double fh = F * clock.cos();
       clock.advance();
       const double f1 = F * clock.cos();
-      const double k1x = v, k1v = model.acceleration(x, v, f0);
-      const double x2 = x + half * k1x, v2 = v + half * k1v;
-      const double k2x = v2, k2v = model.acceleration(x2, v2, fh);
-      const double x3 = x + half * k2x, v3 = v + half * k2v;
-      const double k3x = v3, k3v = model.acceleration(x3, v3, fh);
-      const double x4 = x + h * k3x, v4 = v + h * k3v;
-      const double k4x = v4, k4v = model.acceleration(x4, v4, f1);
-      x += (h / 6.0) * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
-      v += (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+      auto rate = [&](double local, const Vector2& z) {
+        const double forcing = local == 0.0 ? f0 : local < 0.75 * h ? fh : f1;
+        Vector2 dz;
+        model.rates(&forcing, z, dz);
+        return dz;
+      };
+      y = rk4_step(rate, 0.0, y, h);
+      sync();
       after_step(clock.cos(), clock.sin());
     }
   }
   // Noisy steps: semi-implicit Euler-Maruyama on the step grid.
   if (n < steps && !stop) {
     PhaseClock clock(schedule, h, n);
-    const double noise = s.sigma * std::sqrt(dt);
+    const SemiImplicitEulerMaruyama<Duffing> scheme(model, h, s.sigma);
     for (; n < steps && !stop; ++n) {
-      const double f0 = F * clock.cos();
-      v += model.acceleration(x, v, f0) * h + noise * normals.next();
-      x += v * h;
+      const double f0 = F * clock.cos(), z = normals.next();
+      scheme.step(&f0, &f0, y, &z, 1);
+      sync();
       clock.advance();
       after_step(clock.cos(), clock.sin());
     }

@@ -1,5 +1,5 @@
 // Header-only use: the high attractor at the paper's Omega, and Liouville's det(M) = exp(-eta T).
-#include <escapade/orbit/attractors.hpp>
+#include <escapade/core/orbit/attractors.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -2,8 +2,8 @@
 // NDAnalyticalSpectrum / eq:Omega) and single-term harmonic balance, against their defining
 // equations, the cubic solver in attractors.hpp, each other in the weakly nonlinear limit, and
 // the paper's argument that F0 = eta puts the apex at A = 1.
-#include "escapade/continuation/analytic.hpp"
-#include "escapade/orbit/attractors.hpp"
+#include "escapade/models/duffing_analytic.hpp"
+#include "escapade/core/orbit/attractors.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -3,9 +3,9 @@
 // count, the lane capture check against the detector's own, and the .npy writer.
 #include "escapade/basins/basins.hpp"
 #include "escapade/io/npy.hpp"
-#include "escapade/orbit/attractors.hpp"
+#include "escapade/core/orbit/attractors.hpp"
 #include "escapade/orbit/cvodes_period_map.hpp"
-#include "escapade/rng/normal_stream.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,8 @@
 // The continued frequency response against exact results (the linear oscillator, Liouville, the
 // fold conditions), against shooting at a fixed Omega, and against the symmetry of the model.
-#include "escapade/continuation/analytic.hpp"
+#include "escapade/models/duffing_analytic.hpp"
 #include "escapade/continuation/frequency_response.hpp"
-#include "escapade/orbit/attractors.hpp"
+#include "escapade/core/orbit/attractors.hpp"
 
 #include <catch2/catch.hpp>
 

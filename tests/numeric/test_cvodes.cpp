@@ -1,7 +1,7 @@
 // The CVODES period map against the RK4 one: the same period-1 orbits and Floquet multipliers,
 // the linear oscillator's exact orbit, Liouville's formula, d y / d Omega against finite
 // differences, and the plain flow against the period map.
-#include "escapade/orbit/attractors.hpp"
+#include "escapade/core/orbit/attractors.hpp"
 #include "escapade/orbit/cvodes_period_map.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,8 +1,8 @@
 // Euler-Maruyama against exact results: the Ornstein-Uhlenbeck process (the model with
 // alpha = beta = F = 0 makes v an OU process) and the linear damped oscillator with velocity noise.
-#include "escapade/model/duffing.hpp"
-#include "escapade/sde/euler_maruyama.hpp"
-#include "escapade/sde/lane_block.hpp"
+#include "escapade/models/duffing.hpp"
+#include "escapade/core/sde/steppers.hpp"
+#include "escapade/core/sde/lane_block.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // The normal draws: moments and a Kolmogorov-Smirnov test, with tolerances from the sampling
 // distribution at a fixed seed; and replay of one trial's draws bit for bit.
-#include "escapade/rng/normal_stream.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // Periodic orbits by shooting against the linear oscillator's exact orbit, Liouville's formula,
 // and the bistable structure the paper reports at Omega = 0.9.
-#include "escapade/orbit/attractors.hpp"
+#include "escapade/core/orbit/attractors.hpp"
 
 #include <catch2/catch.hpp>
 

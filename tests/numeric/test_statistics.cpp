@@ -4,7 +4,7 @@
 // library.
 #include "escapade/mc/statistics.hpp"
 
-#include "escapade/rng/normal_stream.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // System identification: the analytic step against the linear least-squares solution it must
 // reach and against known parameters, the numerical step against a model's own continued curve,
 // branch assignment, and every kind of malformed input.
-#include "escapade/continuation/analytic.hpp"
+#include "escapade/models/duffing_analytic.hpp"
 #include "escapade/continuation/frequency_response.hpp"
-#include "escapade/rng/normal_stream.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
 #include "escapade/sysid/fit.hpp"
 #include "escapade/sysid/simulated_sweep.hpp"
 

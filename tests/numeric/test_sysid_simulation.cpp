@@ -3,7 +3,7 @@
 // identification's reader, and the paper's trial protocol (ramp, hold, noise, escape) against
 // the attractors at 18 Hz.
 #include "escapade/continuation/frequency_response.hpp"
-#include "escapade/rng/normal_stream.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
 #include "escapade/sysid/simulated_sweep.hpp"
 #include "escapade/sysid/sweep_data.hpp"
 #include "escapade/sysid/trial_protocol.hpp"

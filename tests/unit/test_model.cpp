@@ -1,6 +1,6 @@
 // The model's drift and Jacobian against each other and against the paper's equation.
-#include "escapade/model/duffing.hpp"
-#include "escapade/sde/euler_maruyama.hpp"
+#include "escapade/models/duffing.hpp"
+#include "escapade/core/sde/steppers.hpp"
 
 #include <catch2/catch.hpp>
 

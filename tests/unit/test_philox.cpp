@@ -1,6 +1,6 @@
 // Philox against Random123's published known-answer vectors, and the vectorised rounds against
 // Random123's own implementation.
-#include "escapade/rng/normal_stream.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
 
 #include <catch2/catch.hpp>
 

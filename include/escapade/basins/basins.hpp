@@ -1,6 +1,7 @@
 #pragma once
 // Basins of attraction of the noise-free forced oscillator on one Poincare section: every point
-// of a grid in (x, v) at the section phase theta = Omega t0 mod 2 pi is followed under the flow,
+// of a grid in (x, v) at the section phase theta = Omega t0 mod 2 pi (for a system with more
+// state, the slice (q_0, q_0') with every other component 0) is followed under the flow,
 // one forcing period at a time, until its section point falls into a stable periodic orbit's
 // capture ball (a safe ball: the flow carries all of it to the orbit), runs away past the
 // divergence bound, or reaches the period limit undecided.
@@ -9,8 +10,9 @@
 // a table of the forcing at every RK4 stage; a lane whose point is decided takes the next one at
 // the following section crossing. Every lane runs the same instructions, so a point's label
 // depends neither on its lane nor on the thread that ran it.
-#include "escapade/orbit/shooting.hpp"
-#include "escapade/poincare/escape_detector.hpp"
+#include "escapade/core/orbit/shooting.hpp"
+#include "escapade/core/poincare/escape_detector.hpp"
+#include "escapade/core/progress.hpp"
 
 #include <atomic>
 #include <cstdint>
@@ -29,24 +31,27 @@ struct BasinSettings {
   int threads = 0;               // OpenMP threads; 0: omp_get_max_threads()
 };
 
+template <class S>
 struct BasinAttractor {
-  State section_point;           // the orbit's point on the section at the settings' phase
+  typename S::State section_point;           // the orbit's point on the section at the settings' phase
   double capture_radius = 0.0;   // radius of its safe capture ball around section_point
   std::string name;              // "high"/"low" for two orbits, else "attractor0", "attractor1", ...
   // The orbit's phase-0 point and the check of its capture ball (64 sample points, 600 periods
   // at 256 RK4 steps from the section; safe when all end within 1e-3 of the orbit).
-  State phase0_point;
+  typename S::State phase0_point;
   CaptureCheck capture_check;
 };
 
+template <class S>
 struct BasinResult {
+  S model;
   BasinSettings settings;        // as given, phase as given
   double section_phase = 0.0;    // settings.phase reduced to [0, 2 pi); the section is t = section_phase / Omega mod T
   std::vector<double> x, v;      // axes: x[j] = ((nx-1-j) x_min + j x_max)/(nx-1), same for v
   // nv rows x nx columns, row-major, row i = v[i], column j = x[j]. Label a < attractors.size():
   // captured by attractors[a]; attractors.size(): diverged; attractors.size() + 1: undetermined.
   std::vector<std::uint8_t> labels;
-  std::vector<BasinAttractor> attractors;  // in the order of the orbits given
+  std::vector<BasinAttractor<S>> attractors;  // in the order of the orbits given
   std::vector<double> fractions;           // per label: attractors..., diverged, undetermined
   std::vector<std::int64_t> counts;        // per label, as fractions
   int threads = 0;                         // OpenMP threads the grid ran on
@@ -60,15 +65,20 @@ struct BasinResult {
 };
 
 // Throws std::invalid_argument on bad settings (nx or nv < 2, an empty or inverted box, a
-// non-positive step count, period limit or bound, negative threads) and on an empty orbit list,
-// one not stable, two that coincide, or more than 250. The capture ball of each orbit starts at half the distance to
-// the nearest other orbit on the section: the other orbits given and every period-1 orbit on
-// the continued curve at this Omega (the saddles between them), and shrinks until safe. `progress`,
-// when given, counts decided grid points as the run goes (any thread may read it); `cancel`, when
-// given and set (from any thread), stops the grid within a period of each lane's integration.
-BasinResult compute_basins(const Duffing& model, const std::vector<PeriodicOrbit>& stable_orbits,
-                           const BasinSettings& settings, std::atomic<std::int64_t>* progress = nullptr,
-                           const std::atomic<bool>* cancel = nullptr);
+// non-positive step count, period limit or bound, threads outside 0 .. 4096) and on an empty
+// orbit list, one not stable, two that coincide, or more than 250. The capture ball of each orbit
+// starts at half the distance to the nearest other orbit on the section: the other orbits given
+// and every period-1 orbit on the continued curve at this Omega (the saddles between them), and
+// shrinks until safe. `progress` counts decided grid points (total nx * nv); when cancelled it stops
+// the grid within a period of each lane's integration, the points not reached left undetermined.
+template <class S>
+BasinResult<S> compute_basins(const S& model, const std::vector<PeriodicOrbit<S>>& stable_orbits,
+                              const BasinSettings& settings, Progress* progress = nullptr);
+
+// The stable orbits on the continued curve at model.Omega, then compute_basins of them;
+// std::invalid_argument when there is none.
+template <class S>
+BasinResult<S> compute_basins(const S& model, const BasinSettings& settings, Progress* progress = nullptr);
 
 // The settings' checks alone (the same std::invalid_argument messages), for a command line to
 // fail before its outputs are opened.
@@ -76,23 +86,31 @@ void validate(const BasinSettings& settings);
 
 // The orbit's point at time t (t >= 0) from its phase-0 point: fixed-step RK4 at `steps_per_period`
 // steps per period (at least one step).
-State orbit_point_at(const Duffing& model, const State& phase0_point, double t, int steps_per_period = 2048);
+template <class S>
+typename S::State orbit_point_at(const S& model, const typename S::State& phase0_point, double t,
+                                 int steps_per_period = 2048);
 
 // safe_capture_ball and check_capture (escape_detector.hpp) on the section at `phase`, the same
 // search (start at half the distance to the nearest of `others`, shrink by 0.8 up to 30 times,
-// the same 64 samples, 600 periods of RK4 at 256 steps, safe when all end within 1e-3), with
-// the samples integrated in lockstep lanes on the tabulated forcing: a hundred times faster,
-// equal up to rounding.
-CaptureCheck check_capture_lanes(const Duffing& model, const CaptureBall& ball, double phase, int periods = 600,
+// the same samples, 600 periods of RK4 at 256 steps, safe when all end within 1e-3), with the
+// samples integrated in lockstep lanes on the tabulated forcing: a hundred times faster, equal up
+// to rounding.
+template <class S>
+CaptureCheck check_capture_lanes(const S& model, const CaptureBall<S>& ball, double phase, int periods = 600,
                                  double tolerance = 1e-3, int steps_per_period = 256);
 // The same check for any sample points: all must end within `tolerance` of `center`.
-CaptureCheck check_points_lanes(const Duffing& model, const std::vector<State>& points, const State& center,
-                                double phase, int periods = 600, double tolerance = 1e-3, int steps_per_period = 256);
-CaptureBall safe_capture_ball_lanes(const Duffing& model, const State& center, const std::vector<State>& others,
-                                    double phase, CaptureCheck* check_out = nullptr);
+template <class S>
+CaptureCheck check_points_lanes(const S& model, const std::vector<typename S::State>& points,
+                                const typename S::State& center, double phase, int periods = 600,
+                                double tolerance = 1e-3, int steps_per_period = 256);
+template <class S>
+CaptureBall<S> safe_capture_ball_lanes(const S& model, const typename S::State& center,
+                                       const std::vector<typename S::State>& others, double phase,
+                                       CaptureCheck* check_out = nullptr);
 
 // The names compute_basins gives the orbits, in their order: "high" and "low" by amplitude for
 // two, else "attractor0", "attractor1", ...
-std::vector<std::string> attractor_names(const std::vector<PeriodicOrbit>& orbits);
+template <class S>
+std::vector<std::string> attractor_names(const std::vector<PeriodicOrbit<S>>& orbits);
 
 }  // namespace escapade

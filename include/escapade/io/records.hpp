@@ -1,6 +1,10 @@
 #pragma once
-// Machine-readable records of a run: every file carries the model, the noise, the scheme, the
-// seed and the version that made it.
+// Machine-readable records of a run, one description each: the JSON the commands write is the
+// schema, and Python receives the same keys (bindings convert these very objects). Tables (the
+// per-trial rows, the points of a curve, a path) are Table values, written as CSV by the commands
+// and handed to Python as numpy columns. Every record carries the model, the noise, the scheme,
+// the seed and the version that made it.
+#include "escapade/basins/basins.hpp"
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/mc/statistics.hpp"
@@ -9,33 +13,96 @@
 #include <nlohmann/json.hpp>
 
 #include <ostream>
+#include <string>
 #include <vector>
 
 namespace escapade {
 
-nlohmann::json to_json(const Duffing& model);
-nlohmann::json to_json(const PeriodicOrbit& orbit);
-nlohmann::json to_json(const EscapeProblem& problem);
+// A table of named columns, each of numbers (integers when `integer`) or of strings.
+struct Column {
+  std::string name;
+  std::vector<double> numbers;
+  std::vector<std::string> strings;
+  bool integer = false;
+  std::size_t size() const { return strings.empty() ? numbers.size() : strings.size(); }
+};
+struct Table {
+  std::vector<Column> columns;
+  std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
+};
+
+// '#' comment lines first (numpy and pandas skip them), then the header, then the rows; numbers
+// with 17 significant digits (an exact round trip), integers as integers.
+void write_csv(std::ostream& out, const Table& table, const std::vector<std::string>& comments);
+
+// JSON has no inf or NaN: an unbounded or undefined number is null.
+nlohmann::json number(double v);
+
+// ---- models -------------------------------------------------------------------------------------
+
+// {"kind": S::kind, and every parameter}.
+template <class S>
+nlohmann::json to_json(const S& model);
+
+// The model of a record: the object itself, or its "model" (as every output of escapade has it,
+// at the top or under "settings"). Every key must be a parameter of S (or its "kind", which must
+// be S::kind), each a finite number; std::invalid_argument naming `source` and the key otherwise.
+template <class S>
+S model_from_json(const nlohmann::json& record, const std::string& source, S model = S{});
+
+// The kind of the model a record holds ("duffing" when it names none).
+std::string model_kind(const nlohmann::json& record);
+
+// ---- orbits, problems, statistics ---------------------------------------------------------------
+
+template <class S>
+nlohmann::json to_json(const PeriodicOrbit<S>& orbit);
+template <class S>
+nlohmann::json to_json(const EscapeProblem<S>& problem);
 nlohmann::json to_json(const QuantileEstimate& q);
 nlohmann::json to_json(const RateEstimate& r);
 nlohmann::json to_json(const EscapeStatistics& s);
 
 // Everything that determines a run's numbers: model, noise, scheme, grid, seed, trials, version.
-nlohmann::json run_settings(const EscapeProblem& problem, const EnsembleSettings& settings, const StepGrid& grid);
+template <class S>
+nlohmann::json run_settings(const EscapeProblem<S>& problem, const EnsembleSettings& settings, const StepGrid& grid,
+                            double tail_start);
 
-// The frequency response: settings, the folds as jump-up and jump-down frequencies (also in Hz),
-// period doublings; write_response_csv gives one row per point of the curve.
-nlohmann::json to_json(const FrequencyResponse& response);
-void write_response_csv(std::ostream& out, const FrequencyResponse& response, const nlohmann::json& settings);
+// The statistics of a finished run (escape_statistics with the problem's start multiplier).
+template <class S>
+EscapeStatistics run_statistics(const EscapeProblem<S>& problem, const EnsembleSettings& settings, const EnsembleRun& run,
+                                double tail_start = -1.0);
 
-// The quasipotential: settings of both methods, each method's barrier and what it took, and the
-// fit of Monte Carlo rates; write_path_csv gives one row per point of a path (t, x, v, u, action).
+// escape_mc's summary: {"settings", "problem", "statistics", "interrupted", "wall_seconds"}.
+template <class S>
+nlohmann::json ensemble_summary(const EscapeProblem<S>& problem, const EnsembleSettings& settings, const EnsembleRun& run,
+                                double tail_start, double wall_seconds);
+
+// One row per trial: trial, outcome, periods and the section point's components by name.
+template <class S>
+Table trials_table(const std::vector<TrialResult>& trials);
+
+// ---- frequency response -------------------------------------------------------------------------
+
+// The response: settings, the folds as jump-up and jump-down values (and Hz for Omega), period
+// doublings; response_table gives one row per point of the curve.
+template <class S>
+nlohmann::json to_json(const FrequencyResponse<S>& response);
+template <class S>
+Table response_table(const FrequencyResponse<S>& response);
+
+// ---- basins -------------------------------------------------------------------------------------
+
+// The sidecar of the labels: settings, axes, attractors with their capture balls, legend, fractions.
+template <class S>
+nlohmann::json to_json(const BasinResult<S>& basins, const std::vector<PeriodicOrbit<S>>& orbits);
+
+// ---- quasipotential -----------------------------------------------------------------------------
+
 nlohmann::json to_json(const QuasipotentialSettings& settings);
-nlohmann::json to_json(const Quasipotential& q);
+template <class S>
+nlohmann::json to_json(const Quasipotential<S>& q);
 nlohmann::json to_json(const BarrierFit& f);
-void write_path_csv(std::ostream& out, const EscapePath& path, const nlohmann::json& settings);
-
-// One row per trial; the settings as '#' comment lines above the header (numpy and pandas skip them).
-void write_trials_csv(std::ostream& out, const std::vector<TrialResult>& trials, const nlohmann::json& settings);
+Table path_table(const EscapePath& path);
 
 }  // namespace escapade

@@ -1,8 +1,8 @@
 #pragma once
 // What a Monte Carlo escape study needs before its first step: the bistable attractors at the
-// requested Omega, which one the trials start on, and the safe capture ball of the other.
-#include "escapade/orbit/attractors.hpp"
-#include "escapade/poincare/escape_detector.hpp"
+// model's Omega, which one the trials start on, and the safe capture ball of the other.
+#include "escapade/core/orbit/attractors.hpp"
+#include "escapade/core/poincare/escape_detector.hpp"
 
 #include <string>
 
@@ -11,23 +11,27 @@ namespace escapade {
 enum class StartAttractor { high, low };
 
 inline const char* to_string(StartAttractor s) { return s == StartAttractor::high ? "high" : "low"; }
+// "high" or "low"; std::invalid_argument otherwise.
+StartAttractor start_named(const std::string& name);
 
+template <class S>
 struct EscapeProblem {
-  Duffing model;
-  Attractors attractors;
+  S model;
+  Attractors<S> attractors;
   StartAttractor start = StartAttractor::high;
-  EscapeDetector detector;
+  EscapeDetector<S> detector;
   CaptureCheck capture_check;
 
-  const PeriodicOrbit& start_orbit() const { return start == StartAttractor::high ? attractors.high : attractors.low; }
-  const PeriodicOrbit& destination_orbit() const {
+  const PeriodicOrbit<S>& start_orbit() const { return start == StartAttractor::high ? attractors.high : attractors.low; }
+  const PeriodicOrbit<S>& destination_orbit() const {
     return start == StartAttractor::high ? attractors.low : attractors.high;
   }
 };
 
 // Throws std::invalid_argument when the model is not bistable at its Omega. A capture radius of 0
 // picks the largest safe one; a given radius is checked and the check reported, not overridden.
-EscapeProblem make_escape_problem(const Duffing& model, StartAttractor start, double capture_radius = 0.0,
-                                  double divergence_bound = 10.0);
+template <class S>
+EscapeProblem<S> make_escape_problem(const S& model, StartAttractor start, double capture_radius = 0.0,
+                                     double divergence_bound = 10.0);
 
 }  // namespace escapade

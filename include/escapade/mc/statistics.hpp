@@ -4,7 +4,7 @@
 // run stopped); a diverged trial is censored at the period its run-away was seen. So every
 // estimate here is cause-specific: it describes escapes to the destination attractor, with
 // run-aways over the barrier treated as losses to follow-up.
-#include "escapade/mc/trial.hpp"
+#include "escapade/core/mc/trial.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -93,15 +93,35 @@ double normal_quantile(double p);
 // std::invalid_argument for p outside [0, 1] or dof <= 0.
 double chi_square_quantile(double p, double dof);
 
-// Everything the run summary reports. lower_quartile is the 0.25 quantile of the escape time,
-// upper_quartile the 0.75 one.
+// Everything a run's summary reports. lower_quartile is the 0.25 quantile of the escape time,
+// upper_quartile the 0.75 one; the survival curves are empty unless asked for.
 struct EscapeStatistics {
   int trials = 0, escaped = 0, censored = 0, diverged = 0;
   QuantileEstimate median, lower_quartile, upper_quartile;
   RateEstimate rate;
+  SurvivalCurve survival;           // Kaplan-Meier
+  ResampledSurvival resampled;      // the paper's P_H(t)
 };
 
 EscapeStatistics summarize(const std::vector<TrialResult>& trials, double tail_start, double confidence = 0.95);
+
+// The rate's default tail start: three e-folding times of the start attractor's slowest Floquet
+// multiplier (|mu| < 1), when the trials have spread into the quasi-stationary distribution and
+// the survival is exponential, and at the latest half the horizon.
+double default_tail_start(double slowest_multiplier_modulus, std::int64_t periods);
+
+// The whole bundle a run reports, computed once for the commands and Python alike: summarize at
+// tail_start (< 0: default_tail_start), the Kaplan-Meier curve, and the resampled survival on
+// 101 points over [0, horizon] with bins of min(50, trials) trials and 10 draws from `seed`.
+struct StatisticsSettings {
+  std::int64_t horizon = 0;        // the run's periods
+  double tail_start = -1.0;        // < 0: the default from the multiplier
+  double slowest_multiplier = 0.0; // |mu| of the start attractor's slowest Floquet multiplier
+  double confidence = 0.95;
+  int bin_size = 50, draws = 10;
+  std::uint64_t seed = 0;
+};
+EscapeStatistics escape_statistics(const std::vector<TrialResult>& trials, const StatisticsSettings& settings);
 
 // The barrier from escape rates across noise levels: the weighted least-squares line
 // log lambda = log C - U / sigma^2, weights 1 / se^2 with se the standard error of log lambda

@@ -3,8 +3,8 @@
 // Adams with forward sensitivities): an adaptive, error-controlled counterpart of the core's
 // fixed-grid RK4 flow_with_variations, for checking it and for continuation in Omega.
 // Compiled in src/orbit/cvodes_period_map.cpp; the SUNDIALS headers stay out of this one.
-#include "escapade/model/duffing.hpp"
-#include "escapade/orbit/shooting.hpp"
+#include "escapade/core/orbit/shooting.hpp"
+#include "escapade/models/duffing.hpp"
 
 #include <optional>
 
@@ -17,23 +17,23 @@ struct CvodesOptions {
 };
 
 struct CvodesFlow {
-  State y;        // y(t0 + periods T)
+  Vector2 y;        // y(t0 + periods T)
   Matrix2 phi;    // d y / d y0
-  State d_omega;  // d y / d Omega with the start held as a phase; NaN unless asked for
+  Vector2 d_omega;  // d y / d Omega with the start held as a phase; NaN unless asked for
 };
 
 // The map y0 -> y(t0 + periods T), T = 2 pi / Omega, t0 = phase / Omega: integrated in the phase
 // tau = Omega t so that start and end move with Omega when d_omega is asked for. Throws
 // std::runtime_error naming the CVODES flag when the solver fails.
-CvodesFlow cvodes_period_map(const Duffing& model, const State& y0, double phase = 0.0, int periods = 1,
+CvodesFlow cvodes_period_map(const Duffing& model, const Vector2& y0, double phase = 0.0, int periods = 1,
                              bool omega_sensitivity = false, const CvodesOptions& options = {});
 
 // The state alone from t0 to t1 (either direction), integrated in physical time.
-State cvodes_flow(const Duffing& model, const State& y0, double t0, double t1, const CvodesOptions& options = {});
+Vector2 cvodes_flow(const Duffing& model, const Vector2& y0, double t0, double t1, const CvodesOptions& options = {});
 
 // Newton on P(y0) - y0 with the CVODES monodromy (damped as in shoot). y0, monodromy,
 // multipliers, stability and residual are CVODES values; amplitude and max_abs_x come from the
 // RK4 describe_orbit. Empty when Newton does not converge or the flow runs away.
-std::optional<PeriodicOrbit> shoot_cvodes(const Duffing& model, State guess, const CvodesOptions& options = {});
+std::optional<PeriodicOrbit<Duffing>> shoot_cvodes(const Duffing& model, Vector2 guess, const CvodesOptions& options = {});
 
 }  // namespace escapade

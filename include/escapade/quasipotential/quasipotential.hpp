@@ -18,8 +18,9 @@
 // on a grid over a finite horizon of whole forcing periods from the start orbit to the saddle
 // orbit (both ends pinned in x and x'), the start phase free; the horizon grows until the action
 // stops falling.
-#include "escapade/model/duffing.hpp"
-#include "escapade/orbit/shooting.hpp"
+#include "escapade/core/orbit/shooting.hpp"
+
+#include "escapade/core/progress.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -33,9 +34,9 @@ namespace escapade {
 // X' = f(t, X) + noise with diagonal covariance `noise` per unit time, f of period `period` in t.
 struct NoisySystem {
   double period = 2.0 * pi;
-  std::function<State(double, const State&)> drift;
-  std::function<Matrix2(double, const State&)> jacobian;
-  State noise{0.0, 1.0};
+  std::function<Vector2(double, const Vector2&)> drift;
+  std::function<Matrix2(double, const Vector2&)> jacobian;
+  Vector2 noise{0.0, 1.0};
 };
 
 // The acceleration of a second-order oscillator x'' = a(t, x, x') + noise, with the derivatives the
@@ -48,19 +49,24 @@ struct Oscillator {
   std::function<Acceleration(double, double, double)> acceleration;  // (t, x, v)
 };
 
-NoisySystem noisy_system(const Duffing& model);
-Oscillator oscillator(const Duffing& model);
+// A model of the System interface as the methods' systems: its drift and Jacobian, the noise's
+// covariance diag(G G^T), and the acceleration's derivatives (a_xx by central differences of the
+// Jacobian). std::invalid_argument unless the model is two-dimensional with noise in v only.
+template <class S>
+NoisySystem noisy_system(const S& model);
+template <class S>
+Oscillator oscillator(const S& model);
 
 // Whether (t, X) still lies in the start attractor's basin (the noise-free flow from it returns to
 // the start attractor).
-using StartBasin = std::function<bool(double, const State&)>;
+using StartBasin = std::function<bool(double, const Vector2&)>;
 
 // A path in time: state and control u = v' - f (for a system with noise in both components, u is
 // the control of the velocity component).
 struct EscapePath {
   std::vector<double> t, x, v, u, action;  // action: accumulated from the start orbit
   double crossing_time = 0.0;              // when the path crossed the basin boundary
-  State crossing_point = State::Zero();
+  Vector2 crossing_point = Vector2::Zero();
 };
 
 // ---- the linearisation at the start orbit -------------------------------------------------------
@@ -70,10 +76,10 @@ struct EscapePath {
 // discrete equation Sigma(0) = M Sigma(0) M^T + W, W the covariance one period accumulates from 0.
 struct OrbitFrame {
   double t = 0.0;
-  State point = State::Zero();
+  Vector2 point = Vector2::Zero();
   Matrix2 sigma = Matrix2::Zero();
 };
-OrbitFrame orbit_frame(const NoisySystem& system, const State& phase0_point, double t, int steps_per_period = 1024);
+OrbitFrame orbit_frame(const NoisySystem& system, const Vector2& phase0_point, double t, int steps_per_period = 1024);
 
 // ---- method 1: the action plot ------------------------------------------------------------------
 
@@ -101,11 +107,11 @@ struct ActionPlotResult {
 // The action of one launch: launch_level plus the action accumulated until the path first leaves
 // the start basin, checked every period from launch and bisected in time; +inf if it never does
 // within max_periods. With `path`, the path is recorded.
-double launch_action(const NoisySystem& system, const State& phase0_point, const StartBasin& in_start_basin,
+double launch_action(const NoisySystem& system, const Vector2& phase0_point, const StartBasin& in_start_basin,
                      double launch_angle, double launch_phase, const ActionPlotSettings& settings,
                      EscapePath* path = nullptr);
 
-ActionPlotResult action_plot(const NoisySystem& system, const State& phase0_point, const StartBasin& in_start_basin,
+ActionPlotResult action_plot(const NoisySystem& system, const Vector2& phase0_point, const StartBasin& in_start_basin,
                              const ActionPlotSettings& settings = {});
 
 // ---- method 2: direct minimisation in x alone ---------------------------------------------------
@@ -134,13 +140,14 @@ struct MinimumActionResult {
 };
 
 // From the start orbit to the end (saddle) orbit, both given by their points at t = 0.
-MinimumActionResult minimum_action(const Oscillator& oscillator, const State& start_phase0_point,
-                                   const State& end_phase0_point, const MinimumActionSettings& settings = {});
+MinimumActionResult minimum_action(const Oscillator& oscillator, const Vector2& start_phase0_point,
+                                   const Vector2& end_phase0_point, const MinimumActionSettings& settings = {});
 
-// ---- the paper's model --------------------------------------------------------------------------
+// ---- a model of the System interface ------------------------------------------------------------
 
 enum class Direction { high_to_low, low_to_high };
-const char* to_string(Direction d);
+const char* to_string(Direction d);       // "high_to_low", "low_to_high"
+Direction direction_named(const std::string& name);  // std::invalid_argument for any other
 
 // The paper's model is symmetric under (x, v, t) -> (-x, -v, t + T/2): the launch at phase psi + pi
 // and angle + pi is the launch at psi and angle, mirrored. Launch phases in [0, pi) cover every path.
@@ -158,10 +165,11 @@ struct QuasipotentialSettings {
   bool direct = true;             // run method 2
 };
 
+template <class S>
 struct Quasipotential {
-  Duffing model;
+  S model;
   Direction direction = Direction::high_to_low;
-  PeriodicOrbit start, destination, saddle;
+  PeriodicOrbit<S> start, destination, saddle;
   bool has_shooting = false, has_direct = false;
   ActionPlotResult shooting;
   MinimumActionResult direct;
@@ -179,24 +187,30 @@ struct Quasipotential {
 // attractor's safe capture ellipse (a level set of its quadratic quasipotential) or the
 // destination's safe capture ball, runs past |x| = 10, or comes within 1e-3 of the saddle, where
 // the side of its stable manifold decides (undecided after 3000 periods counts as in).
-StartBasin start_basin(const Duffing& model, const PeriodicOrbit& start, const PeriodicOrbit& destination,
-                       const PeriodicOrbit& saddle);
+template <class S>
+StartBasin start_basin(const S& model, const PeriodicOrbit<S>& start, const PeriodicOrbit<S>& destination,
+                       const PeriodicOrbit<S>& saddle);
 
-// Throws std::invalid_argument unless the model is bistable at its Omega.
-Quasipotential quasipotential(const Duffing& model, Direction direction, const QuasipotentialSettings& settings = {});
+// Throws std::invalid_argument unless the model is bistable at its Omega, and (for now) for a
+// model whose state is not the plane (x, v): the methods are two-dimensional.
+template <class S>
+Quasipotential<S> quasipotential(const S& model, Direction direction, const QuasipotentialSettings& settings = {},
+                                 Progress* progress = nullptr);
 
-// Both barriers at `count` frequencies evenly inside the bistable range (the continuation's folds,
-// ends excluded), with one method: direct unless only shooting is set (the action plot's search
+// Both barriers at `count` frequencies inside the bistable range (the continuation's folds, ends
+// excluded), with one method: direct unless only shooting is set (the action plot's search
 // missed the optimum by 2% at some frequencies, the direct method nowhere), one frequency per
-// OpenMP thread. `progress` is called after each frequency with (done, count), from the thread
-// that finished it, one call at a time.
+// OpenMP thread. `progress` counts finished frequencies; cancelled, the frequencies not started
+// are left out (NaN) and `cancelled` is set.
 struct QuasipotentialCurve {
   std::vector<double> omega, high_to_low, low_to_high;
   double jump_down = 0.0, jump_up = 0.0;  // the folds
   std::string method;
   double seconds = 0.0;
+  bool cancelled = false;
 };
-QuasipotentialCurve quasipotential_curve(const Duffing& model, int count, const QuasipotentialSettings& settings = {},
-                                         const std::function<void(int, int)>& progress = {});
+template <class S>
+QuasipotentialCurve quasipotential_curve(const S& model, int count, const QuasipotentialSettings& settings = {},
+                                         Progress* progress = nullptr);
 
 }  // namespace escapade

@@ -7,7 +7,7 @@
 //     Omega_i minus A_i (past the end of a branch, the distance to its end, with Omega weighed 10x).
 // Each gives the fitted values, the residual, and standard errors from the curvature of the
 // least-squares cost at the optimum (s^2 (J^T J)^-1, s^2 = sum r^2 / (N - p)).
-#include "escapade/model/duffing.hpp"
+#include "escapade/models/duffing.hpp"
 #include "escapade/sysid/sweep_data.hpp"
 
 #include <string>

@@ -57,8 +57,8 @@
 // frequency in Hz; omega = f_hz / f_n; amplitude: the recorded first-harmonic amplitude of x (model
 // units, measurement noise included); branch: the true branch as above. Numbers are written with
 // 17 significant digits (exact round trip).
-#include "escapade/model/duffing.hpp"
-#include "escapade/rng/normal_stream.hpp"
+#include "escapade/models/duffing.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
 
 #include <cstdint>
 #include <ostream>

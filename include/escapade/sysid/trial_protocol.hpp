@@ -45,7 +45,7 @@
 //
 // A response that runs away over the softening barrier (|x| > 10 max(1, barrier), or not finite,
 // checked at each period's end) ends the run there with diverged = true.
-#include "escapade/model/duffing.hpp"
+#include "escapade/models/duffing.hpp"
 
 #include <complex>
 #include <cstdint>

@@ -29,6 +29,11 @@ inline constexpr int noise_lanes = 16;
 
 namespace detail {
 
+// a * b + c rounded once. The build turns off the compiler's own contraction (results would
+// depend on the instruction set); the transform writes its fused operations out, as the
+// vectorised kernel does them.
+inline float fused(float a, float b, float c) { return __builtin_fmaf(a, b, c); }
+
 // The transform runs in single precision, 16 lanes to an AVX-512 register: a normal carries 24
 // significant bits, ample for an increment sigma sqrt(dt) z whose discretisation error is O(dt),
 // and the radius uses all 32 bits of its word, so the tail reaches |z| = 6.66.
@@ -48,31 +53,31 @@ inline float log_unit(float u) {
   const float s = (m - 1.0f) / (m + 1.0f);
   const float s2 = s * s;
   float p = 1.0f / 9;
-  p = p * s2 + 1.0f / 7;
-  p = p * s2 + 1.0f / 5;
-  p = p * s2 + 1.0f / 3;
-  p = p * s2 + 1.0f;
-  return float(e) * 0.693147181f + 2.0f * s * p;
+  p = fused(p, s2, 1.0f / 7);
+  p = fused(p, s2, 1.0f / 5);
+  p = fused(p, s2, 1.0f / 3);
+  p = fused(p, s2, 1.0f);
+  return fused(float(e), 0.693147181f, 2.0f * s * p);
 }
 
 // cos and sin of 2 pi u for u in [0, 1): reduce to the nearest quarter turn, Taylor series on
 // |theta| <= pi/4 (to theta^9 and theta^10), then rotate by the quadrant.
 inline void sincos_turn(float u, float& c_out, float& s_out) {
-  const float q = float(std::int32_t(4.0f * u + 0.5f));  // 0..4
-  const float r = u - 0.25f * q;                          // [-1/8, 1/8]
+  const float q = float(std::int32_t(fused(4.0f, u, 0.5f)));  // 0..4
+  const float r = fused(-0.25f, q, u);                          // [-1/8, 1/8]
   const float t = 6.28318531f * r;
   const float t2 = t * t;
-  float s = 1.0f / 362880.0f;   //  1/9!
-  s = s * t2 - 1.0f / 5040.0f;  // -1/7!
-  s = s * t2 + 1.0f / 120.0f;   //  1/5!
-  s = s * t2 - 1.0f / 6.0f;     // -1/3!
-  s = t + t * t2 * s;
-  float c = -1.0f / 3628800.0f;  // -1/10!
-  c = c * t2 + 1.0f / 40320.0f;  //  1/8!
-  c = c * t2 - 1.0f / 720.0f;    // -1/6!
-  c = c * t2 + 1.0f / 24.0f;     //  1/4!
-  c = c * t2 - 0.5f;             // -1/2!
-  c = 1.0f + t2 * c;
+  float s = 1.0f / 362880.0f;          //  1/9!
+  s = fused(s, t2, -1.0f / 5040.0f);   // -1/7!
+  s = fused(s, t2, 1.0f / 120.0f);     //  1/5!
+  s = fused(s, t2, -1.0f / 6.0f);      // -1/3!
+  s = fused(t * t2, s, t);
+  float c = -1.0f / 3628800.0f;        // -1/10!
+  c = fused(c, t2, 1.0f / 40320.0f);   //  1/8!
+  c = fused(c, t2, -1.0f / 720.0f);    // -1/6!
+  c = fused(c, t2, 1.0f / 24.0f);      //  1/4!
+  c = fused(c, t2, -0.5f);             // -1/2!
+  c = fused(t2, c, 1.0f);
   const int quadrant = int(q) & 3;
   c_out = quadrant == 0 ? c : quadrant == 1 ? -s : quadrant == 2 ? -c : s;
   s_out = quadrant == 0 ? s : quadrant == 1 ? c : quadrant == 2 ? -s : -c;
@@ -81,7 +86,7 @@ inline void sincos_turn(float u, float& c_out, float& s_out) {
 // Two words to two independent N(0, 1): radius from the first (u in (0, 1], never 0), angle from
 // the second.
 inline void box_muller(std::uint32_t w_radius, std::uint32_t w_angle, float& z0, float& z1) {
-  const float u = float(w_radius) * 0x1p-32f + 0x1p-33f;
+  const float u = fused(float(w_radius), 0x1p-32f, 0x1p-33f);
   const float l = log_unit(u);
   const float r = __builtin_sqrtf(l < 0.0f ? -2.0f * l : 0.0f);
   float c, s;

@@ -1,10 +1,10 @@
 #pragma once
 // A lockstep block of trajectories with their noise: the states of `Lanes` trials, each with its
 // own period count, sharing the step within the forcing period, and a buffer of their normals
-// refilled 256 steps at a time. At a section crossing any lane can start a new trial: its noise
+// refilled 256 draws at a time. At a section crossing any lane can start a new trial: its noise
 // is keyed by its own (trial, period), so where and when a trial runs changes no draw.
-#include "escapade/model/duffing.hpp"
-#include "escapade/rng/normal_stream.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
+#include "escapade/core/sde/steppers.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -14,16 +14,20 @@ namespace escapade {
 template <class Stepper, int Lanes>
 class LaneBlock {
  public:
+  using System = typename Stepper::System;
+  using State = typename System::State;
+  static constexpr int dim = System::dim;
+  static constexpr int m = Stepper::normals_per_step;
+
   LaneBlock(const Stepper& stepper, std::uint64_t seed) : stepper_(stepper), seed_(seed) {
-    for (int l = 0; l < Lanes; ++l) start(l, 0, State(0.0, 0.0));
+    for (int l = 0; l < Lanes; ++l) start(l, 0, State::Zero());
   }
 
   // Starts `trial` in lane l from y; only at a section crossing, where every trial's period begins.
   void start(int l, std::uint32_t trial, const State& y) {
     trial_[l] = trial;
     period_[l] = 0;
-    x[l] = y[0];
-    v[l] = y[1];
+    for (int i = 0; i < dim; ++i) X[i][l] = y[i];
     buffered_until_ = k_;  // the buffer holds the old trial's draws
   }
 
@@ -32,13 +36,14 @@ class LaneBlock {
     const std::int64_t n = stepper_.grid.steps_per_period;
     while (count > 0) {
       if (k_ == buffered_until_) {
-        const int groups = int(std::min<std::int64_t>(chunk_groups, (n - k_ + 3) / 4));
-        fill_normals<Lanes>(seed_, trial_, period_, Stream::sde, std::uint32_t(k_ / 4), groups, z_);
+        const std::int64_t steps = std::min<std::int64_t>(chunk_steps, n - k_);
+        const int groups = int((steps * m + 3) / 4);
+        fill_normals<Lanes>(seed_, trial_, period_, Stream::sde, std::uint32_t(k_ * m / 4), groups, z_);
         buffer_start_ = k_;
-        buffered_until_ = std::min<std::int64_t>(k_ + 4 * groups, n);
+        buffered_until_ = k_ + steps;
       }
       const std::int64_t steps = std::min(count, buffered_until_ - k_);
-      stepper_.template advance<Lanes>(x, v, k_, int(steps), z_ + (k_ - buffer_start_) * Lanes);
+      stepper_.template advance<Lanes>(&X[0][0], k_, int(steps), z_ + (k_ - buffer_start_) * m * Lanes);
       k_ += steps;
       count -= steps;
       if (k_ == n) {
@@ -53,16 +58,23 @@ class LaneBlock {
 
   std::uint32_t trial(int l) const { return trial_[l]; }
   std::uint32_t periods(int l) const { return period_[l]; }  // periods completed by lane l's trial
+  State state(int l) const {
+    State y;
+    for (int i = 0; i < dim; ++i) y[i] = X[i][l];
+    return y;
+  }
 
-  double x[Lanes], v[Lanes];
+  alignas(64) double X[dim][Lanes];  // X[i][l]: component i of lane l
 
  private:
-  static constexpr int chunk_groups = 64;  // 256 steps: 32 KiB of normals for 16 lanes
+  // 256 normals per lane: 32 KiB of buffer for 16 lanes; whole groups of four at every refill.
+  static constexpr int chunk_steps = (256 / m) / 4 * 4;
+  static_assert(chunk_steps >= 4, "at most 64 normals per step");
   const Stepper& stepper_;
   std::uint64_t seed_;
   std::uint32_t trial_[Lanes], period_[Lanes];
   std::int64_t k_ = 0, buffer_start_ = 0, buffered_until_ = 0;  // k_: step within the period
-  alignas(64) double z_[4 * chunk_groups * Lanes];
+  alignas(64) double z_[chunk_steps * m * Lanes];
 };
 
 }  // namespace escapade

@@ -20,12 +20,15 @@
 //  * Hardening (beta > 0): the mirror image; the folds and the saddle lie on sign = +1, and
 //    sign = -1 is monotone.
 //  * beta = 0: no folds; both signs are monotone.
-#include "escapade/model/duffing.hpp"
+// They are the cubic oscillator's: the functions taking a model refuse quintic or nonlinear damping
+// terms (gamma, delta), which the numerical continuation handles.
+#include "escapade/models/duffing.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -86,7 +89,12 @@ inline void check_nayfeh(double F0, double eta) {
 struct NayfehScaled {
   double beta, F0, eta, omega_scale;
 };
-inline NayfehScaled nayfeh_scaled(const Duffing& m) {
+inline void check_cubic(const DuffingTerms& m, const char* what) {
+  if (!m.cubic())
+    throw std::invalid_argument(std::string(what) + ": the analytic curves are the cubic oscillator's (gamma = delta = 0)");
+}
+inline NayfehScaled nayfeh_scaled(const DuffingTerms& m) {
+  check_cubic(m, "nayfeh");
   if (!(m.alpha > 0.0)) throw std::invalid_argument("nayfeh: needs alpha > 0 (resonance at sqrt(alpha))");
   const double r = std::sqrt(m.alpha);
   return {m.beta / m.alpha, m.F / m.alpha, m.eta / r, r};
@@ -109,16 +117,17 @@ inline double nayfeh_slope_scaled(double beta, double F0, double eta, double A, 
 // Harmonic balance: with k = alpha + 3/4 beta A^2, the HB equation divided by A^2 is the quadratic
 // w^2 - (2k - eta^2) w + k^2 - F^2/A^2 = 0 in w = Omega^2, whose roots are
 // w = k - eta^2/2 +- sqrt(D), D = F^2/A^2 - eta^2 k + eta^4/4.
-inline double hb_k(const Duffing& m, double A) { return m.alpha + 0.75 * m.beta * A * A; }
-inline double hb_D(const Duffing& m, double A) {
+inline double hb_k(const DuffingTerms& m, double A) { return m.alpha + 0.75 * m.beta * A * A; }
+inline double hb_D(const DuffingTerms& m, double A) {
   const double e2 = m.eta * m.eta;
   return m.F * m.F / (A * A) - e2 * hb_k(m, A) + 0.25 * e2 * e2;
 }
-inline double hb_omega_squared(const Duffing& m, double A, int sign) {
+inline double hb_omega_squared(const DuffingTerms& m, double A, int sign) {
   return hb_k(m, A) - 0.5 * m.eta * m.eta + sign * std::sqrt(std::max(hb_D(m, A), 0.0));
 }
 
-inline void check_hb(const Duffing& m) {
+inline void check_hb(const DuffingTerms& m) {
+  check_cubic(m, "harmonic balance");
   if (!(m.F > 0.0) || !(m.eta > 0.0)) throw std::invalid_argument("harmonic balance: F and eta must be positive");
   if (!(m.alpha > 0.25 * m.eta * m.eta)) throw std::invalid_argument("harmonic balance: needs alpha > eta^2/4");
 }
@@ -126,7 +135,7 @@ inline void check_hb(const Duffing& m) {
 // The apex: the smallest A with D(A) = 0, i.e. in s = A^2 the smallest positive root of
 // c s^2 + p s - F^2/eta^2 = 0 (c = 3/4 beta, p = alpha - eta^2/4), in the cancellation-free form.
 // Softening with strong forcing has no root: D > 0 for all A and the curve never closes.
-inline double hb_apex_amplitude(const Duffing& m) {
+inline double hb_apex_amplitude(const DuffingTerms& m) {
   const double c = 0.75 * m.beta, p = m.alpha - 0.25 * m.eta * m.eta, q = m.F * m.F / (m.eta * m.eta);
   const double disc = p * p + 4.0 * c * q;
   if (disc < 0.0) throw std::invalid_argument("harmonic balance: curve does not close (forcing too strong)");
@@ -137,7 +146,7 @@ inline double hb_apex_amplitude(const Duffing& m) {
 
 // Where the sign = -1 root reaches Omega = 0: w_- >= 0 exactly where k A >= F (from w_- = 0 iff
 // k^2 = F^2/A^2), and k A - F is increasing or concave, so {w_- >= 0} = [A_static, A_max].
-inline double hb_static_amplitude(const Duffing& m, double A_max) {
+inline double hb_static_amplitude(const DuffingTerms& m, double A_max) {
   return bisect([&](double A) { return hb_k(m, A) * A - m.F; }, 0.0, A_max);
 }
 
@@ -145,7 +154,7 @@ inline double hb_static_amplitude(const Duffing& m, double A_max) {
 struct Cubic {
   double a3, a2, a1, a0;
 };
-inline Cubic hb_cubic(const Duffing& m, double Omega) {
+inline Cubic hb_cubic(const DuffingTerms& m, double Omega) {
   const double k = m.alpha - Omega * Omega, c = 0.75 * m.beta, d = m.eta * Omega;
   return {c * c, 2.0 * k * c, k * k + d * d, -m.F * m.F};
 }
@@ -215,13 +224,13 @@ inline AnalyticFolds nayfeh_folds(double beta, double F0, double eta) {
 
 // The Nayfeh curve and folds for a model with any alpha > 0, through the time rescaling that sets
 // alpha = 1 (amplitudes unchanged, Omega scaled back by sqrt(alpha)); model.Omega is ignored.
-inline AnalyticCurve nayfeh_curve(const Duffing& model, int points = 2000) {
+inline AnalyticCurve nayfeh_curve(const DuffingTerms& model, int points = 2000) {
   const auto n = analytic_detail::nayfeh_scaled(model);
   AnalyticCurve curve = nayfeh_curve(n.beta, n.F0, n.eta, points);
   for (double& w : curve.omega) w *= n.omega_scale;
   return curve;
 }
-inline AnalyticFolds nayfeh_folds(const Duffing& model) {
+inline AnalyticFolds nayfeh_folds(const DuffingTerms& model) {
   const auto n = analytic_detail::nayfeh_scaled(model);
   AnalyticFolds folds = nayfeh_folds(n.beta, n.F0, n.eta);
   for (double& w : folds.omega) w *= n.omega_scale;
@@ -230,7 +239,7 @@ inline AnalyticFolds nayfeh_folds(const Duffing& model) {
 
 // Omega(A) of single-term harmonic balance for the root sign, NaN where that root is not a real
 // positive Omega. model.Omega is ignored.
-inline double harmonic_balance_omega(const Duffing& model, double A, int sign) {
+inline double harmonic_balance_omega(const DuffingTerms& model, double A, int sign) {
   analytic_detail::check_sign(sign);
   const double w = analytic_detail::hb_omega_squared(model, A, sign);
   if (!(A > 0.0) || analytic_detail::hb_D(model, A) < 0.0 || w < 0.0) return std::numeric_limits<double>::quiet_NaN();
@@ -242,7 +251,7 @@ inline double harmonic_balance_omega(const Duffing& model, double A, int sign) {
 // (Omega = 0) up, so it is sampled on [A_static, A_max]; sign = +1 on (0, A_max]. `points` per sign,
 // the apex stored once (2 points - 1 in all).
 // Throws std::invalid_argument when the curve does not close (softening with strong forcing).
-inline AnalyticCurve harmonic_balance_curve(const Duffing& model, int points = 2000) {
+inline AnalyticCurve harmonic_balance_curve(const DuffingTerms& model, int points = 2000) {
   using namespace analytic_detail;
   check_points(points);
   check_hb(model);
@@ -271,11 +280,12 @@ inline AnalyticCurve harmonic_balance_curve(const Duffing& model, int points = 2
 // lies at low Omega; for the paper's (beta, F, eta) = (-0.48, 0.007, 0.009) that is Omega = 0.566,
 // A = 1.37, beside the resonance folds at 0.824 and 0.976. Compare amplitudes with the curve's apex
 // to keep only the resonance folds.
-inline AnalyticFolds harmonic_balance_folds(const Duffing& model, double omega_min = 0.3, double omega_max = 2.0) {
+inline AnalyticFolds harmonic_balance_folds(const DuffingTerms& model, double omega_min = 0.3, double omega_max = 2.0) {
   using namespace analytic_detail;
   if (!(omega_min > 0.0) || !(omega_max > omega_min))
     throw std::invalid_argument("harmonic_balance_folds: need 0 < omega_min < omega_max");
   if (!(model.eta > 0.0)) throw std::invalid_argument("harmonic_balance_folds: eta must be positive");
+  check_cubic(model, "harmonic_balance_folds");
   AnalyticFolds folds;
   if (model.beta == 0.0) return folds;  // linear: one amplitude at every Omega
   auto disc = [&](double Omega) { return discriminant(hb_cubic(model, Omega)); };

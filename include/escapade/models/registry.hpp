@@ -1,0 +1,57 @@
+#pragma once
+// The models escapade ships, one registration line each: the library is explicitly instantiated
+// for every model listed here, and the commands (--system KIND) and Python take them by kind.
+// Adding a model is its header and one line below.
+#include "escapade/models/duffing.hpp"
+#include "escapade/models/filtered_noise.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#define ESCAPADE_MODELS(X) \
+  X(Duffing)               \
+  X(DuffingOU)             \
+  X(DuffingBandpass)
+
+namespace escapade {
+
+template <class S>
+struct ModelTag {
+  using type = S;
+};
+
+// f(ModelTag<S>{}) for every shipped model, in the order above.
+template <class F>
+void for_each_model(F&& f) {
+#define ESCAPADE_VISIT_MODEL(M) \
+  static_assert(check_system<M>()); \
+  f(ModelTag<M>{});
+  ESCAPADE_MODELS(ESCAPADE_VISIT_MODEL)
+#undef ESCAPADE_VISIT_MODEL
+}
+
+// The kinds, comma-separated, for help texts and errors.
+inline std::string model_kinds() {
+  std::string out;
+  for_each_model([&](auto tag) { out += std::string(out.empty() ? "" : ", ") + decltype(tag)::type::kind; });
+  return out;
+}
+
+// f(ModelTag<S>{}) for the model of that kind, returning what f returns; std::invalid_argument
+// for an unknown kind.
+template <class R, class F>
+R with_model_kind(const std::string& kind, F&& f) {
+  bool found = false;
+  R result{};
+  for_each_model([&](auto tag) {
+    if (!found && kind == decltype(tag)::type::kind) {
+      found = true;
+      result = f(tag);
+    }
+  });
+  if (!found) throw std::invalid_argument("unknown system '" + kind + "' (escapade ships " + model_kinds() + ")");
+  return result;
+}
+
+}  // namespace escapade

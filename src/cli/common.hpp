@@ -1,0 +1,194 @@
+#pragma once
+// What every escapade command shares: the model by kind (--system, or the kind of --model FILE)
+// with its parameters as options, the frequency in Hz, parsing with one-line errors, and the
+// watcher that draws progress and turns a signal into a stop at the run's next safe point.
+#include "escapade/core/progress.hpp"
+#include "escapade/io/records.hpp"
+#include "escapade/models/registry.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace escapade::cli {
+
+// ---- the model ----------------------------------------------------------------------------------
+
+inline nlohmann::json read_json_file(const std::string& path, const std::string& option) {
+  std::ifstream in(path);
+  if (!in) throw CLI::ValidationError(option, "cannot read " + path);
+  try {
+    return nlohmann::json::parse(in);  // the whole file: trailing content is an error
+  } catch (const std::exception& e) {
+    throw CLI::ValidationError(option, path + " is not JSON: " + e.what());
+  }
+}
+
+// The system's kind from the arguments: --system KIND, else the kind of the --model file, else
+// "duffing". Read before the options are set up, since they are the chosen model's parameters.
+inline std::string system_kind(int argc, char** argv) {
+  std::string kind, model;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name, std::string& out) {
+      const std::string flag = name, eq = flag + "=";
+      if (a == flag && i + 1 < argc) out = argv[i + 1];
+      if (a.rfind(eq, 0) == 0) out = a.substr(eq.size());
+    };
+    value("--system", kind);
+    value("--model", model);
+  }
+  if (!kind.empty()) return kind;
+  if (!model.empty()) {
+    try {
+      return model_kind(read_json_file(model, "--model"));
+    } catch (const std::exception&) {
+      return Duffing::kind;  // the option itself reports the problem when it is parsed
+    }
+  }
+  return Duffing::kind;
+}
+
+// --system, --model FILE and one option per parameter of S; the single options override the file.
+template <class S>
+void add_model_options(CLI::App& app, S& model) {
+  app.add_option("--system")
+      ->description("the model: " + model_kinds() + " (default duffing)")
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> kinds;
+        for_each_model([&](auto tag) { kinds.push_back(decltype(tag)::type::kind); });
+        return kinds;
+      }()));
+  // First, so that the file's values are set before the single-parameter options override them.
+  app.add_option_function<std::string>(
+         "--model",
+         [&model](const std::string& path) {
+           try {
+             model = model_from_json<S>(read_json_file(path, "--model"), path, model);
+           } catch (const std::invalid_argument& e) {
+             throw CLI::ValidationError("--model", e.what());
+           }
+         },
+         "JSON with the model (any escapade output, or sysid's); the options below override it");
+  for (const Parameter<S>& p : S::parameters) {
+    const std::string name = p.name;
+    app.add_option(name == "F" ? "-F,--forcing,--F" : "--" + name, model.*p.member, p.help);
+  }
+}
+
+// --frequency-hz and --fn: when given, Omega = f / f_n (after parsing, see apply_frequency).
+struct Frequency {
+  double hz = 0.0;
+  double fn = 20.0;
+  CLI::Option* option = nullptr;
+};
+inline void add_frequency_options(CLI::App& app, Frequency& f) {
+  f.option = app.add_option("--frequency-hz", f.hz, "forcing frequency in Hz: Omega = f / fn (instead of --Omega)")
+                 ->excludes(app.get_option("--Omega"));
+  app.add_option("--fn", f.fn, "natural frequency in Hz (f = Omega fn)");
+}
+template <class S>
+void apply_frequency(const Frequency& f, S& model) {
+  if (!(f.fn > 0.0) || !std::isfinite(f.fn)) throw std::invalid_argument("--fn must be a positive number of Hz");
+  if (f.option && f.option->count() > 0) {
+    if (!(f.hz > 0.0) || !std::isfinite(f.hz)) throw std::invalid_argument("--frequency-hz must be a positive number of Hz");
+    model.Omega = f.hz / f.fn;
+  }
+}
+
+// ---- parsing and the run ------------------------------------------------------------------------
+
+// CLI11's own errors as the one line and exit code 2 that every escapade command gives bad input.
+inline bool parse(CLI::App& app, int argc, char** argv, const char* name, int& exit_code) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    exit_code = app.exit(e);
+    return false;
+  } catch (const CLI::CallForVersion& e) {
+    exit_code = app.exit(e);
+    return false;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", name, e.what());
+    exit_code = 2;
+    return false;
+  }
+  return true;
+}
+
+// run(ModelTag<S>{}) for the system the arguments name; any exception is one line and exit 2.
+template <class Run>
+int main_for_system(int argc, char** argv, const char* name, Run&& run) {
+  try {
+    const std::string kind = system_kind(argc, argv);
+    return with_model_kind<int>(kind, run);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", name, e.what());
+    return 2;
+  }
+}
+
+// ---- progress and signals -----------------------------------------------------------------------
+
+inline std::atomic<int>& caught_signal() {
+  static std::atomic<int> signal{0};
+  return signal;
+}
+extern "C" inline void remember_signal(int s) { caught_signal() = s; }
+
+// Interrupt, termination and hang-up stop a run at its next safe point; the command then writes
+// what was done and exits 128 + the signal's number.
+inline void catch_stop_signals() {
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remember_signal);
+}
+inline int stop_exit_code() { return caught_signal() ? 128 + caught_signal() : 0; }
+
+inline void draw_progress(double fraction, double seconds) {
+  const int bar = int(30 * fraction);
+  std::fprintf(stderr, "\r[%.*s%*s] %5.1f%%  %6.0f s elapsed, ~%.0f s left ", bar, "##############################",
+               30 - bar, "", 100 * fraction, seconds, fraction > 0 ? seconds * (1 - fraction) / fraction : 0.0);
+  std::fflush(stderr);
+}
+inline void clear_progress() { std::fprintf(stderr, "\r%80s\r", ""); }
+
+// Watches a run from its own thread: passes a caught signal on to the run (a handler may only set
+// a flag) and, on a terminal, redraws the progress line twice a second.
+class Watcher {
+ public:
+  Watcher(Progress& p, bool show) : p_(p), show_(show && ::isatty(STDERR_FILENO)), thread_([this] { loop(); }) {}
+  Watcher(const Watcher&) = delete;
+  Watcher& operator=(const Watcher&) = delete;
+  ~Watcher() {
+    stop_ = true;
+    thread_.join();
+    if (caught_signal()) p_.cancel = true;
+    if (show_) clear_progress();
+  }
+
+ private:
+  void loop() {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int tick = 1; !stop_; ++tick) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (caught_signal()) p_.cancel = true;
+      if (!show_ || tick % 5 != 0) continue;
+      draw_progress(p_.fraction(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  Progress& p_;
+  const bool show_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;  // last: it starts once the members it reads exist
+};
+
+}  // namespace escapade::cli
