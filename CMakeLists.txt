@@ -10,9 +10,12 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(ESCAPADE_NATIVE "Compile for this machine's instruction set (the noise generator vectorises with it)" ON)
-option(ESCAPADE_BUILD_TESTS "Build the Catch2 tests" ON)
-option(ESCAPADE_BUILD_PYTHON "Build the pybind11 module escapade._core" ON)
-option(ESCAPADE_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# Tests, benchmarks and the Python module are on by default only when escapade is the project
+# being built (not a subproject), and each is skipped with a message naming what it needs when that
+# is missing, unless it was asked for explicitly.
+option(ESCAPADE_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
+option(ESCAPADE_BUILD_PYTHON "Build the pybind11 module escapade._core" ${PROJECT_IS_TOP_LEVEL})
+option(ESCAPADE_BUILD_BENCH "Build the benchmarks in bench/" ${PROJECT_IS_TOP_LEVEL})
 
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -92,8 +95,14 @@ if(ESCAPADE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 if(ESCAPADE_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+  find_package(Catch2 2.13 QUIET)
+  if(Catch2_FOUND)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(WARNING "escapade: the tests need Catch2 2.13 (Debian: catch2, conda-forge: catch2=2, Homebrew: catch2@2); "
+                    "they are not built. Set -DESCAPADE_BUILD_TESTS=OFF to silence this.")
+  endif()
 endif()
 
 # --- install and export: find_package(Escapade CONFIG) gives escapade::core and escapade::escapade

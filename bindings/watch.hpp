@@ -4,6 +4,8 @@
 // (Ctrl-C can only be seen there: CPython runs handlers in the main thread, with the GIL) and to
 // report progress. On an exception from a handler (KeyboardInterrupt) the run is asked to stop
 // through its cancel flag, finished, and the exception raised.
+#include "escapade/core/progress.hpp"
+
 #include <pybind11/pybind11.h>
 
 #include <atomic>
@@ -20,18 +22,11 @@ namespace escapade::bindings {
 
 namespace py = pybind11;
 
-// What the work shares with the watcher: progress `done` out of `total` (total 0: unknown), and
-// the flag the watcher sets to stop it.
-struct Watch {
-  std::atomic<std::int64_t>* done = nullptr;
-  const std::int64_t* total = nullptr;
-  std::atomic<bool>* cancel = nullptr;
-};
-
-// Runs work() and returns its value. `progress`, when not None, is called as progress(done, total)
-// a few times a second and once at the end. Call with the GIL held.
+// Runs work() and returns its value. The work reports into `watch` (done of total, the library's
+// one progress mechanism) and stops when its cancel flag is set; `progress`, when not None, is
+// called as progress(done, total) a few times a second and once at the end. Call with the GIL held.
 template <class Work>
-auto watched(Work&& work, const Watch& watch, const py::object& progress) -> decltype(work()) {
+auto watched(Work&& work, Progress& watch, const py::object& progress) -> decltype(work()) {
   using Result = decltype(work());
   Result result{};
   std::exception_ptr failure;
@@ -40,7 +35,7 @@ auto watched(Work&& work, const Watch& watch, const py::object& progress) -> dec
   bool finished = false;
   std::optional<py::error_already_set> interrupt;  // what a signal handler (or the callback) raised
   auto report = [&] {
-    if (!progress.is_none() && watch.done && watch.total) progress(watch.done->load(), *watch.total);
+    if (!progress.is_none()) progress(watch.done.load(), watch.total.load());
   };
   {
     py::gil_scoped_release release;
@@ -61,14 +56,14 @@ auto watched(Work&& work, const Watch& watch, const py::object& progress) -> dec
         py::gil_scoped_acquire gil;
         if (!interrupt && PyErr_CheckSignals() != 0) {
           interrupt.emplace();  // takes the pending Python exception
-          if (watch.cancel) watch.cancel->store(true);
+          watch.cancel = true;
         }
         if (!interrupt) {
           try {
             report();
           } catch (py::error_already_set& e) {  // a failing callback stops the run like Ctrl-C
             interrupt.emplace(std::move(e));
-            if (watch.cancel) watch.cancel->store(true);
+            watch.cancel = true;
           }
         }
       }
@@ -83,4 +78,13 @@ auto watched(Work&& work, const Watch& watch, const py::object& progress) -> dec
   return result;
 }
 
+}  // namespace escapade::bindings
+
+namespace escapade::bindings {
+// A run with nothing to report but Ctrl-C to heed: shorter runs finish before they stop.
+template <class Work>
+auto watched(Work&& work) -> decltype(work()) {
+  Progress p;
+  return watched(std::forward<Work>(work), p, pybind11::none());
+}
 }  // namespace escapade::bindings

@@ -1,33 +1,37 @@
 """escapade: noise-induced transitions in periodically forced nonlinear oscillators.
 
-The compiled library lives in the private module ``escapade._core``; this package re-exports it,
-with the long runs (run_ensemble, basins, frequency_response, simulate_sweep, trial_protocol,
-replay_trial) wrapped for a progress bar and result objects with a summary repr.
+The compiled library lives in the private module ``escapade._core`` (typed in ``_core.pyi``);
+this package re-exports it, with the long runs wrapped for a progress bar and result objects
+(dicts with the keys of the records the commands write) with a summary repr.
 ``python -m escapade reproduce --out DIR`` makes the paper's simulation figures.
 """
 from ._core import (  # noqa: F401
     Duffing,
+    DuffingBandpass,
+    DuffingOU,
     __version__,
     attractors,
+    barrier_fit,
     continued_orbits,
     escape_statistics,
     fit_analytic,
     fit_numerical,
     harmonic_balance_curve,
     harmonic_balance_folds,
+    model_from_dict,
     nayfeh_curve,
     nayfeh_folds,
     normals,
     periodic_orbits,
     read_sweep,
     shoot,
-    quasipotential,
-    quasipotential_curve,
-    barrier_fit,
 )
 from ._api import (  # noqa: F401
     basins,
+    continuation,
     frequency_response,
+    quasipotential,
+    quasipotential_curve,
     replay_trial,
     run_ensemble,
     simulate_sweep,
@@ -38,9 +42,12 @@ from ._results import (  # noqa: F401
     EnsembleResult,
     FrequencyResponseResult,
     ProtocolResult,
+    QuasipotentialResult,
     ReplayResult,
     Result,
     SweepResult,
 )
 
 OUTCOMES = ("escaped", "censored", "diverged")
+MODELS = (Duffing, DuffingOU, DuffingBandpass)
+SCHEMES = ("euler-maruyama", "semi-implicit-euler-maruyama")

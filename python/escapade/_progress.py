@@ -5,15 +5,23 @@ import contextlib
 import sys
 
 
+def _in_notebook() -> bool:
+    shell = sys.modules.get("IPython")
+    try:
+        return shell is not None and type(shell.get_ipython()).__name__ == "ZMQInteractiveShell"
+    except Exception:  # noqa: BLE001 - IPython's internals are not ours to trust
+        return False
+
+
 @contextlib.contextmanager
 def progress_callback(progress, description: str, unit: str):
     """Yields what the C++ function takes as `progress`: None (no reporting) or a callable
-    (done, total). progress None: a bar when stderr is a terminal; True/False: always/never;
-    a callable: called as progress(done, total) itself."""
+    (done, total). progress None: a bar in a Jupyter notebook or when stderr is a terminal;
+    True/False: always/never; a callable: called as progress(done, total) itself."""
     if callable(progress):
         yield progress
         return
-    show = sys.stderr.isatty() if progress is None else bool(progress)
+    show = (_in_notebook() or sys.stderr.isatty()) if progress is None else bool(progress)
     if not show:
         yield None
         return

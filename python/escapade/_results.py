@@ -1,5 +1,7 @@
-"""Result objects: plain dicts of numpy arrays and numbers (so ``r["periods"]`` and ``dict(r)``
-work as before), with attribute access and a one-screen summary as their repr."""
+"""Result objects: dicts holding the records the commands write (the same keys as their JSON),
+numeric arrays as numpy, with attribute access at every level (``r.statistics.escape_rate``), a
+one-screen summary as their repr, and ``to_pandas()`` where a table is the natural form. They
+pickle as the dicts they are."""
 from __future__ import annotations
 
 import math
@@ -24,13 +26,25 @@ def _hz(omega: float, f_n: float) -> str:
 
 
 class Result(dict):
-    """A dict of a run's arrays and numbers; ``r.key`` reads ``r["key"]``."""
+    """A dict of a run's record; ``r.key`` reads ``r["key"]``, nested dicts are Results too."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        for key, value in self.items():
+            if isinstance(value, dict) and not isinstance(value, Result):
+                super().__setitem__(key, Result(value))
 
     def __getattr__(self, name):
         try:
             return self[name]
         except KeyError:
             raise AttributeError(name) from None
+
+    def __dir__(self):
+        return list(super().__dir__()) + [k for k in self if isinstance(k, str) and k.isidentifier()]
+
+    def __reduce__(self):
+        return (type(self), (dict(self),))
 
     def summary(self) -> str:
         """One or two lines on what the run found (the repr's first lines)."""
@@ -42,47 +56,95 @@ class Result(dict):
         return head + "\n" + keys
 
 
+def _table(columns: dict):
+    """A pandas DataFrame of a table's columns."""
+    import pandas as pd
+
+    return pd.DataFrame({k: np.asarray(v) for k, v in columns.items()})
+
+
 def _quantile(q: dict) -> str:
     if not q["reached"]:
         return "not reached"
-    upper = f"{q['upper']:.0f}" if math.isfinite(q["upper"]) else "beyond the horizon"
+    upper = f"{q['upper']:.0f}" if q["upper"] is not None and math.isfinite(q["upper"]) else "beyond the horizon"
     return f"{q['value']:.0f} [95% CI {q['lower']:.0f}, {upper}]"
 
 
+def _rate(r: dict) -> str:
+    if r.get("undefined"):
+        return "undefined: " + r["undefined"]
+    return f"{r['rate_per_period']:.4g} per period [95% CI {r['lower']:.4g}, {r['upper']:.4g}]"
+
+
 class EnsembleResult(Result):
-    """Monte Carlo escape trials (run_ensemble): per-trial arrays trial, outcome (0 escaped,
-    1 censored, 2 diverged), periods, x, v; the attractors ('problem'), every setting
-    ('settings') and escape_mc's statistics ('statistics')."""
+    """Monte Carlo escape trials (run_ensemble), escape_mc's summary: 'settings' (model, sigma,
+    scheme, dt_eff, seed, version, ...), 'problem' (attractors, capture ball), 'statistics'
+    (counts, median_escape_period and quartiles with 95% intervals, escape_rate, the Kaplan-Meier
+    and the paper's resampled survival), 'interrupted', 'wall_seconds'; and escape_mc's CSV as
+    'trials' (trial, outcome, periods and the section point's components)."""
 
     def summary(self) -> str:
         s, st = self["settings"], self["statistics"]
-        r = st["rate"]
-        return (f"sigma={s['sigma']:g}, Omega={s['model']['Omega']:g}, start {s['start']}, {s['trials']} trials x "
-                f"{s['periods']} periods, dt_eff={s['dt_eff']:.6g}, seed {s['seed']}: escaped {st['escaped']}, "
-                f"censored {st['censored']}, diverged {st['diverged']}; median escape period {_quantile(st['median'])}; "
-                f"rate {r['rate']:.4g} per period [95% CI {r['lower']:.4g}, {r['upper']:.4g}]")
+        return (f"{s['model']['kind']} sigma={s['sigma']:g}, Omega={s['model']['Omega']:g}, start {s['start']}, "
+                f"{s['trials']} trials x {s['periods']} periods, {s['scheme']} dt_eff={s['dt_eff']:.6g}, "
+                f"seed {s['seed']}: escaped {st['escaped']}, censored {st['censored']}, diverged {st['diverged']}; "
+                f"median escape period {_quantile(st['median_escape_period'])}; rate {_rate(st['escape_rate'])}")
+
+    def to_pandas(self):
+        """The per-trial table as a DataFrame (escape_mc's CSV)."""
+        return _table(self["trials"])
 
 
 class BasinsResult(Result):
-    """Basins of attraction (basins): labels[i, j] for the section point (x[j], v[i]); label k <
-    len(attractors) is attractors[k], then 'diverged', then 'undetermined' (see 'legend')."""
+    """Basins of attraction (basins), the basins command's JSON: labels[i, j] for the section
+    point (x[j], v[i]); label k < len(attractors) is attractors[k], then 'diverged', then
+    'undetermined' (see 'legend'); 'fractions' and 'counts' by name."""
 
     def summary(self) -> str:
-        shares = ", ".join(f"{name} {100 * f:.1f}%" for name, f in zip(self["legend"], self["fractions"]))
+        shares = ", ".join(f"{name} {100 * self['fractions'][name]:.1f}%" for name in self["legend"])
         nv, nx = self["labels"].shape
         return (f"{nx} x {nv} grid, x in [{self['x'][0]:g}, {self['x'][-1]:g}], v in [{self['v'][0]:g}, "
-                f"{self['v'][-1]:g}], section phase {self['section_phase']:g}: {shares}")
+                f"{self['v'][-1]:g}], section phase {self['settings']['section_phase']:g}: {shares}")
+
+    def to_xarray(self):
+        """The label grid as an xarray DataArray over (v, x), the legend in its attributes."""
+        import xarray as xr
+
+        return xr.DataArray(self["labels"], coords={"v": self["v"], "x": self["x"]}, dims=("v", "x"), name="label",
+                            attrs={"legend": list(self["legend"])})
 
 
 class FrequencyResponseResult(Result):
-    """The continued period-1 frequency response (frequency_response): arrays along the curve
-    (omega, f_hz, x0, v0, amplitude, max_abs_x, multipliers), per-point stability and branch, the
-    folds and period doublings."""
+    """The continued period-1 response (frequency_response, continuation), frequency_response's
+    JSON: 'folds' and 'period_doublings' (each with its name, parameter value and orbit),
+    'settings', 'complete'; the CSV's columns under 'curve' (the parameter, f_hz for Omega, the
+    section point, amplitude, max_abs_x, multipliers, stability, floquet_type, branch)."""
 
     def summary(self) -> str:
-        folds = ", ".join(f"{f['name']} {_hz(f['omega'], self['f_n'])}" for f in self["folds"]) or "no folds"
-        return (f"{len(self['omega'])} points, Omega in [{self['omega'].min():.4g}, {self['omega'].max():.4g}]; "
-                f"folds: {folds}; complete={self['complete']}")
+        p, f_n = self["settings"]["parameter"], self["settings"]["f_n"]
+        name = (lambda f: _hz(f[p], f_n)) if p == "Omega" else (lambda f: f"{f[p]:.6g}")
+        folds = ", ".join(f"{f['name']} {name(f)}" for f in self["folds"]) or "no folds"
+        values = self["curve"][p]
+        return (f"{len(values)} points, {p} in [{values.min():.4g}, {values.max():.4g}]; folds: {folds}; "
+                f"complete={self['complete']}")
+
+    def to_pandas(self):
+        """The curve's points as a DataFrame (frequency_response's CSV)."""
+        return _table(self["curve"])
+
+
+class QuasipotentialResult(Result):
+    """One direction's barrier (quasipotential), as in the quasipotential command's JSON: 'barrier'
+    (the lower of the methods'), 'shooting' and 'direct' with what each took, the orbits, and the
+    paths (t, x, v, u, action) under 'paths'."""
+
+    def summary(self) -> str:
+        parts = [f"{m} {self[m]['barrier']:.6g}" for m in ("shooting", "direct") if m in self]
+        return f"{self['direction']} at Omega={self['Omega']:g}: U = {self['barrier']:.6g} ({', '.join(parts)})"
+
+    def to_pandas(self, method: str = "direct"):
+        """A method's path as a DataFrame (the command's PREFIX_path_<direction>_<method>.csv)."""
+        return _table(self["paths"][method])
 
 
 class ReplayResult(Result):
@@ -90,7 +152,7 @@ class ReplayResult(Result):
     section point after every period."""
 
     def summary(self) -> str:
-        return f"{self['outcome']} at period {self['periods']}"
+        return f"trial {self['trial']}: {self['outcome']} at period {self['periods']}"
 
 
 class SweepResult(Result):
@@ -98,7 +160,10 @@ class SweepResult(Result):
 
     def summary(self) -> str:
         return (f"{len(self['f_hz'])} samples, f in [{self['f_hz'].min():g}, {self['f_hz'].max():g}] Hz, "
-                f"high-branch samples {sum(b == 'high' for b in self['branch'])}")
+                f"high-branch samples {int(np.sum(self['branch'] == 'high'))}")
+
+    def to_pandas(self):
+        return _table({k: self[k] for k in ("f_hz", "omega", "amplitude", "direction", "branch")})
 
 
 class ProtocolResult(Result):

@@ -139,7 +139,7 @@ def log_rate(ax, sigma, rate, lower, upper, fit):
                 color="k", capsize=3, label="Monte Carlo rate, 95% interval")
     xs = np.linspace(x.min(), x.max(), 50)
     ax.plot(xs, fit["log_prefactor"] - fit["barrier"] * xs, "-", color="#d62728",
-            label=f"fit: $U$ = {fit['barrier']:.3g} [{fit['barrier_low']:.3g}, {fit['barrier_high']:.3g}]")
+            label=f"fit: $U$ = {fit['barrier']:.3g} [{fit['lower']:.3g}, {fit['upper']:.3g}]")
     ax.set_xlabel(r"$1/\sigma^2$")
     ax.set_ylabel(r"$\log\lambda$ ($\lambda$ per forcing period)")
 

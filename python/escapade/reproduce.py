@@ -65,7 +65,19 @@ def barrier_fit(sigma, rate, rate_low, rate_high):
     ok = (rate > 0) & (lo > 0) & np.isfinite(hi)
     if ok.sum() < 2:
         raise ValueError("the barrier fit needs at least two rates with escapes")
-    return escapade.barrier_fit(sigma[ok], rate[ok], lo[ok], hi[ok])
+    return escapade.barrier_fit(sigma[ok], rate[ok], rate_low=lo[ok], rate_high=hi[ok])
+
+
+def _number(x):
+    """A record's number: null (None) is an undefined or unbounded value, NaN here."""
+    return math.nan if x is None else float(x)
+
+
+def _escape_group(run, horizon):
+    """A box plot's group: escape periods, a trial that did not escape at the horizon."""
+    t = run["trials"]
+    escaped = t["outcome"] == "escaped"
+    return dict(periods=np.where(escaped, t["periods"], horizon), escaped_fraction=float(np.mean(escaped)))
 
 
 def _jsonable(x):
@@ -119,7 +131,7 @@ class Context:
             run["wall_seconds"] = time.perf_counter() - t0
             self.overall_done += s["trials"] * s["periods"]
             self.ensembles[key] = run
-            self.mc_work += int(run["periods"].sum())
+            self.mc_work += int(run["trials"]["periods"].sum())
             self.mc_seconds += run["wall_seconds"]
             if self.overall is None and self.progress is not False:
                 # no bar (not a terminal): a line per ensemble, with the time left if every trial
@@ -175,8 +187,8 @@ def fig_frequency_response(ctx):
     stable_a = np.r_[curve["amplitude"][minus] <= a_up, np.ones(len(plus), bool)]
 
     fr = escapade.frequency_response(model(), omega_min=0.75, omega_max=1.05, f_n=F_N, max_step=0.005)
-    stable_n = np.array([s == "stable" for s in fr["stability"]])
-    branch = np.array(fr["branch"])
+    stable_n = fr["curve"]["stability"] == "stable"
+    branch = fr["curve"]["branch"]
     folds_n = {f["name"]: f for f in fr["folds"]}
     high = branch == "high"
 
@@ -188,8 +200,8 @@ def fig_frequency_response(ctx):
                             label="Nayfeh, first order", colour="#1f77b4")
     ax1.set_ylabel(r"nondimensional amplitude $A = a / a_p$")
     ax1.set_title(r"(a) analytic approximation: $\beta = -0.48$, $\hat F_0 = \eta = 0.0104$", fontsize=9)
-    plot.frequency_response(ax2, fr["omega"], fr["amplitude"], stable_n,
-                            folds=[(n, f["omega"], f["amplitude"]) for n, f in sorted(folds_n.items())],
+    plot.frequency_response(ax2, fr["curve"]["Omega"], fr["curve"]["amplitude"], stable_n,
+                            folds=[(n, f["Omega"], f["first_harmonic_amplitude"]) for n, f in sorted(folds_n.items())],
                             label="continuation", colour="k")
     ax2.set_title(r"(b) numerical continuation: $\beta = -0.48$, $F = 0.007$, $\eta = 0.009$", fontsize=9)
     for ax in (ax1, ax2):
@@ -198,24 +210,24 @@ def fig_frequency_response(ctx):
         ax.legend(fontsize=8, loc="upper right")
         plot.hz_axis(ax)
     ax1.set_ylim(0, 1.3)
-    ax2.set_ylim(0, 1.3 * fr["amplitude"].max())
+    ax2.set_ylim(0, 1.3 * fr["curve"]["amplitude"].max())
     fig.tight_layout()
 
     numbers = {
-        "continued jump-down Omega": folds_n["jump-down"]["omega"],
-        "continued jump-up Omega": folds_n["jump-up"]["omega"],
+        "continued jump-down Omega": folds_n["jump-down"]["Omega"],
+        "continued jump-up Omega": folds_n["jump-up"]["Omega"],
         "continued jump-down f (Hz)": folds_n["jump-down"]["f_hz"],
         "continued jump-up f (Hz)": folds_n["jump-up"]["f_hz"],
-        "lowest Omega of the stable high branch": float(fr["omega"][high & stable_n].min()),
+        "lowest Omega of the stable high branch": float(fr["curve"]["Omega"][high & stable_n].min()),
         "Nayfeh jump-down Omega": float(folds_a["omega"][0]),
         "Nayfeh jump-up Omega": float(folds_a["omega"][1]),
     }
     arrays = dict(analytic_omega=om, analytic_amplitude=am, analytic_stable=stable_a, analytic_fold_omega=folds_a["omega"],
-                  analytic_fold_amplitude=folds_a["amplitude"], omega=fr["omega"], amplitude=fr["amplitude"],
+                  analytic_fold_amplitude=folds_a["amplitude"], omega=fr["curve"]["Omega"], amplitude=fr["curve"]["amplitude"],
                   stable=stable_n, branch=branch.astype("U8"),
                   fold_names=np.array(sorted(folds_n), dtype="U16"),
-                  fold_omega=np.array([folds_n[n]["omega"] for n in sorted(folds_n)]),
-                  fold_amplitude=np.array([folds_n[n]["amplitude"] for n in sorted(folds_n)]))
+                  fold_omega=np.array([folds_n[n]["Omega"] for n in sorted(folds_n)]),
+                  fold_amplitude=np.array([folds_n[n]["first_harmonic_amplitude"] for n in sorted(folds_n)]))
     settings = dict(analytic=dict(beta=beta, F0=F0, eta=F0),
                     continuation=dict(model=PAPER, omega_min=0.75, omega_max=1.05, max_step=0.005,
                                       steps_per_period=1024, scheme="RK4 with variational equations, 1024 steps"))
@@ -227,7 +239,7 @@ def fig_frequency_response(ctx):
 def _basin_panel(ax, Omega, n, title):
     m = model(Omega)
     b = escapade.basins(m, nx=n, nv=n, progress=False)
-    saddle = escapade.attractors(m)["saddle"]["section_point"]
+    saddle = escapade.attractors(m)["attractors"]["saddle"]["section_point"]
     handles = plot.basins(ax, b["labels"], b["x"], b["v"], b["legend"],
                           [(a["name"], a["section_point"]) for a in b["attractors"]], saddle=saddle, title=title)
     return b, saddle, handles
@@ -240,7 +252,7 @@ def fig_basins_18hz(ctx):
     b, saddle, handles = _basin_panel(ax, 0.9, n, r"Basins at $\Omega = 0.9$ (18 Hz), phase-0 section")
     ax.legend(handles=handles, fontsize=8, loc="upper right", framealpha=0.9)
     fig.tight_layout()
-    shares = dict(zip(b["legend"], b["fractions"].tolist()))
+    shares = {k: float(b["fractions"][k]) for k in b["legend"]}
     numbers = {f"{k} fraction": v for k, v in shares.items()}
     settings = dict(Omega=0.9, grid=[n, n], box=[-1.5, 1.5, -1.5, 1.5], max_periods=3000, steps_per_period=128,
                     scheme="fixed-step RK4, 128 steps per period")
@@ -263,7 +275,7 @@ def fig_basins_frequencies(ctx):
         key = f"{f:g}Hz".replace(".", "p")
         arrays[f"labels_{key}"] = b["labels"]
         arrays[f"attractors_{key}"] = np.array([a["section_point"] for a in b["attractors"]])
-        numbers[f"high fraction at {f:g} Hz"] = float(b["fractions"][b["legend"].index("high")])
+        numbers[f"high fraction at {f:g} Hz"] = float(b["fractions"]["high"])
     arrays.update(x=b["x"], v=b["v"], frequencies_hz=np.array(freqs), legend=np.array(b["legend"], dtype="U16"))
     for ax in axes[1:]:
         ax.set_ylabel("")
@@ -282,7 +294,7 @@ def fig_trial(ctx):
     sigma, m = s["trial_sigma"], model()
     run = ctx.ensemble(0.9, sigma) if sigma in s["sigmas"] else None
     # The first trial that escapes; its replay draws the same noise as in the ensemble.
-    trial = int(np.flatnonzero(run["outcome"] == 0)[0]) if run is not None else 0
+    trial = int(np.flatnonzero(run["trials"]["outcome"] == "escaped")[0]) if run is not None else 0
     seen = escapade.replay_trial(m, sigma, trial, periods=s["periods"], dt=s["dt"], seed=SEED)
     escape = int(seen["periods"])
     # The same trial again with a capture ball too small to hit: its path past the escape, to
@@ -292,7 +304,7 @@ def fig_trial(ctx):
     pts = after["section_points"]
     periods = np.arange(1, len(pts) + 1)
     norm = np.hypot(pts[:, 0], pts[:, 1])
-    a = escapade.attractors(m)
+    a = escapade.attractors(m)["attractors"]
     hn, ln = (float(np.hypot(*a[k]["section_point"])) for k in ("high", "low"))
     fig, (ax,) = _figure(1, width=7.0, height=4.0)
     plot.trial_norm(ax, periods, norm, escape, hn, ln)
@@ -313,9 +325,8 @@ def _sigma_runs(ctx):
 
 
 def _quantiles(runs):
-    med = [r["statistics"]["median"] for _, r in runs]
-    return (np.array([q["value"] for q in med]), np.array([q["lower"] for q in med]),
-            np.array([q["upper"] for q in med]))
+    med = [r["statistics"]["median_escape_period"] for _, r in runs]
+    return tuple(np.array([_number(q[k]) for q in med]) for k in ("value", "lower", "upper"))
 
 
 def fig_median_sigma(ctx):
@@ -330,17 +341,16 @@ def fig_median_sigma(ctx):
     from matplotlib.ticker import MaxNLocator
     ax1.xaxis.set_major_locator(MaxNLocator(5))  # sigma's long decimals overlap at the default
     ax1.legend(fontsize=8)
-    groups = [dict(periods=r["periods"][r["outcome"] == 0].tolist() + [s["periods"]] * int((r["outcome"] != 0).sum()),
-                   escaped_fraction=float(np.mean(r["outcome"] == 0))) for _, r in runs]
+    groups = [_escape_group(r, s["periods"]) for _, r in runs]
     plot.escape_boxes(ax2, [dict(periods=np.array(g["periods"]), escaped_fraction=g["escaped_fraction"]) for g in groups],
                       [f"{x:g}" for x in sig], s["periods"], r"noise intensity $\sigma$")
     ax2.set_title("(b) escape times (box 25-75%, whiskers 5-95%; % escaped on top)", fontsize=9)
     fig.tight_layout()
     numbers = {f"median at sigma={x:g}": (v if math.isfinite(v) else f"> {s['periods']}") for x, v in zip(sig, value)}
     arrays = dict(sigma=sig, median=value, median_lower=lower, median_upper=upper,
-                  escaped=np.array([np.sum(r["outcome"] == 0) for _, r in runs]),
-                  **{f"periods_{i}": r["periods"] for i, (_, r) in enumerate(runs)},
-                  **{f"outcome_{i}": r["outcome"] for i, (_, r) in enumerate(runs)})
+                  escaped=np.array([r["statistics"]["escaped"] for _, r in runs]),
+                  **{f"periods_{i}": r["trials"]["periods"] for i, (_, r) in enumerate(runs)},
+                  **{f"outcome_{i}": r["trials"]["outcome"] for i, (_, r) in enumerate(runs)})
     settings = dict(Omega=0.9, sigmas=s["sigmas"], trials=s["trials"], periods=s["periods"], dt=s["dt"], seed=SEED)
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
     return Record(name, "Median escape time and escape times against sigma",
@@ -360,13 +370,13 @@ def _survival_figure(ctx, name, runs, labels, title, settings, numbers_key, lege
     km_t = ctx.size["periods"] // 4
     numbers = {}
     for label, r in zip(labels, runs):
-        km = r["statistics"]["survival"]
+        km = r["statistics"]["survival_kaplan_meier"]
         i = np.searchsorted(km["time"], km_t, side="right") - 1
         numbers[f"P_H({km_t}) at {numbers_key}={label}"] = float(km["survival"][i])
     arrays = dict(time=curves[0]["time"], mean=np.array([c["mean"] for c in curves]),
                   std_dev=np.array([c["std_dev"] for c in curves]), labels=np.array(labels, dtype="U16"))
     for i, r in enumerate(runs):
-        km = r["statistics"]["survival"]
+        km = r["statistics"]["survival_kaplan_meier"]
         arrays[f"km_time_{i}"], arrays[f"km_survival_{i}"], arrays[f"km_std_error_{i}"] = \
             km["time"], km["survival"], km["std_error"]
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
@@ -410,8 +420,7 @@ def fig_boxes_frequency(ctx):
     runs = _frequency_runs(ctx)
     s = ctx.size
     fig, (ax,) = _figure(1, width=6.0, height=4.4)
-    groups = [dict(periods=np.where(r["outcome"] == 0, r["periods"], s["periods"]),
-                   escaped_fraction=float(np.mean(r["outcome"] == 0))) for _, r in runs]
+    groups = [_escape_group(r, s["periods"]) for _, r in runs]
     plot.escape_boxes(ax, groups, [f"{f:g}" for f, _ in runs], s["periods"], "forcing frequency f (Hz)")
     ax.set_title(f"Escape times from the high attractor, $\\sigma$ = {s['frequency_sigma']:g}", fontsize=10)
     fig.tight_layout()
@@ -419,8 +428,8 @@ def fig_boxes_frequency(ctx):
     numbers = {f"median at {f:g} Hz": (v if math.isfinite(v) else f"> {s['periods']}")
                for (f, _), v in zip(runs, value)}
     arrays = dict(frequencies_hz=np.array([f for f, _ in runs]), median=value, median_lower=lower, median_upper=upper,
-                  **{f"periods_{i}": r["periods"] for i, (_, r) in enumerate(runs)},
-                  **{f"outcome_{i}": r["outcome"] for i, (_, r) in enumerate(runs)})
+                  **{f"periods_{i}": r["trials"]["periods"] for i, (_, r) in enumerate(runs)},
+                  **{f"outcome_{i}": r["trials"]["outcome"] for i, (_, r) in enumerate(runs)})
     settings = dict(frequencies_hz=s["frequencies_hz"], sigma=s["frequency_sigma"], trials=s["trials"],
                     periods=s["periods"], dt=s["dt"], seed=SEED)
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
@@ -434,21 +443,21 @@ def fig_log_rate(ctx):
     runs = _sigma_runs(ctx)
     s = ctx.size
     sig = np.array([x for x, _ in runs])
-    rates = [r["statistics"]["rate"] for _, r in runs]
-    rate, lo, hi = (np.array([q[k] for q in rates]) for k in ("rate", "lower", "upper"))
+    rates = [r["statistics"]["escape_rate"] for _, r in runs]
+    rate, lo, hi = (np.array([_number(q[k]) for q in rates]) for k in ("rate_per_period", "lower", "upper"))
     fit = barrier_fit(sig, rate, lo, hi)
     import matplotlib
     colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.9, len(runs)))
     fig, (ax1, ax2) = _figure(2, width=5.4)
     # lambda(sigma, t) = -log P(t) / t from the Kaplan-Meier curve: it levels off at the rate.
     for (x, r), c in zip(runs, colours):
-        km = r["statistics"]["survival"]
+        km = r["statistics"]["survival_kaplan_meier"]
         t, p = np.asarray(km["time"][1:]), np.asarray(km["survival"][1:])
         ok = p > 0
         ax1.plot(t[ok], -np.log(p[ok]) / t[ok], color=c, label=f"$\\sigma$ = {x:g}")
-        rate_x = r["statistics"]["rate"]
-        if rate_x["rate"] > 0:
-            ax1.plot([rate_x["tail_start"], s["periods"]], [rate_x["rate"]] * 2, ":", color=c, lw=1.2)
+        rate_x = r["statistics"]["escape_rate"]
+        if _number(rate_x["rate_per_period"]) > 0:
+            ax1.plot([rate_x["tail_start"], s["periods"]], [rate_x["rate_per_period"]] * 2, ":", color=c, lw=1.2)
     ax1.set_yscale("log")
     low, high = ax1.get_ylim()
     ax1.set_ylim(low / 8, high)  # room below the curves for the legend
@@ -461,7 +470,7 @@ def fig_log_rate(ctx):
     ax2.set_title(r"(b) $\log\lambda$ against $1/\sigma^2$: the slope is $-U$", fontsize=9)
     ax2.legend(fontsize=8)
     fig.tight_layout()
-    numbers = {"U (fit)": fit["barrier"], "U 95% low": fit["barrier_low"], "U 95% high": fit["barrier_high"],
+    numbers = {"U (fit)": fit["barrier"], "U 95% low": fit["lower"], "U 95% high": fit["upper"],
                "log C": fit["log_prefactor"], "U paper (Monte Carlo fit)": 4.2e-5}
     numbers.update({f"rate at sigma={x:g} (per period)": float(v) for x, v in zip(sig, rate)})
     arrays = dict(sigma=sig, rate=rate, rate_lower=lo, rate_upper=hi,
@@ -513,7 +522,7 @@ def fig_escape_paths(ctx):
     for col, direction in enumerate(("high_to_low", "low_to_high")):
         q = escapade.quasipotential(m, direction, method="both")
         sh = q["shooting"]
-        path = sh["path"]
+        path = q["paths"]["shooting"]
         ax = axes[0, col]
         handles = plot.basins(ax, b["labels"], b["x"], b["v"], b["legend"],
                               [(a["name"], a["section_point"]) for a in b["attractors"]],
@@ -525,7 +534,7 @@ def fig_escape_paths(ctx):
         rng = np.random.default_rng(SEED)
         relax = []
         for k in range(6):
-            start = sh["crossing_point"] + (0 if k == 0 else 1e-3 * rng.normal(size=2))
+            start = np.asarray(sh["crossing_point"]) + (0 if k == 0 else 1e-3 * rng.normal(size=2))
             t0 = sh["crossing_time"]
             xs, vs = _orbit(m, start, periods=150, t0=t0, samples=64)
             ts = np.linspace(t0, t0 + 150 * m.period, len(xs))
@@ -545,7 +554,7 @@ def fig_escape_paths(ctx):
                                fontsize=9)
         for k in ("t", "x", "v", "u", "action"):
             arrays[f"{direction}_{k}"] = path[k]
-            arrays[f"{direction}_direct_{k}"] = q["direct"]["path"][k]
+            arrays[f"{direction}_direct_{k}"] = q["paths"]["direct"][k]
         numbers[f"U {direction} (action plot)"] = sh["barrier"]
         numbers[f"U {direction} (direct minimisation)"] = q["direct"]["barrier"]
         numbers[f"{direction} launch phase (rad)"] = sh["launch_phase"]
@@ -567,7 +576,7 @@ def fig_quasipotential_frequency(ctx):
     name = "quasipotential_vs_frequency"
     count = 24 if ctx.size_name == "paper" else 6
     curve = escapade.quasipotential_curve(model(), count=count, method="direct")
-    f_hz = curve["omega"] * F_N
+    f_hz = curve["Omega"] * F_N
     fig, (ax,) = _figure(1, width=7.0, height=4.8)
     marks = [(0.9 * F_N, 4.21e-5, "paper, 18 Hz (action plot)", "k^"), (0.9 * F_N, 2.82e-3, None, "k^")]
     # The Monte Carlo fit at 18 Hz, when this run made the sigma ensembles.
@@ -575,8 +584,8 @@ def fig_quasipotential_frequency(ctx):
     mc = None
     if len(runs) >= 2:
         sig = np.array([x for x, _ in runs])
-        rates = [r["statistics"]["rate"] for _, r in runs]
-        rate, lo, hi = (np.array([q[k] for q in rates]) for k in ("rate", "lower", "upper"))
+        rates = [r["statistics"]["escape_rate"] for _, r in runs]
+        rate, lo, hi = (np.array([_number(q[k]) for q in rates]) for k in ("rate_per_period", "lower", "upper"))
         ok = rate > 0
         if ok.sum() >= 2:
             mc = barrier_fit(sig[ok], rate[ok], lo[ok], hi[ok])
@@ -584,7 +593,7 @@ def fig_quasipotential_frequency(ctx):
     folds = [("jump-down", curve["jump_down"] * F_N), ("jump-up", curve["jump_up"] * F_N)]
     plot.quasipotential(ax, f_hz, curve["high_to_low"], curve["low_to_high"], folds, marks)
     if mc is not None:
-        ax.errorbar([0.9 * F_N], [mc["barrier"]], yerr=[[mc["barrier"] - mc["barrier_low"]], [mc["barrier_high"] - mc["barrier"]]],
+        ax.errorbar([0.9 * F_N], [mc["barrier"]], yerr=[[mc["barrier"] - mc["lower"]], [mc["upper"] - mc["barrier"]]],
                     color="g", capsize=3, lw=1)
     ax.set_title("Quasipotential barriers across the bistable range", fontsize=10)
     ax.legend(fontsize=8, loc="lower right")
@@ -600,7 +609,7 @@ def fig_quasipotential_frequency(ctx):
                "curve seconds": curve["seconds"]}
     if mc is not None:
         numbers["U Monte Carlo fit at 18 Hz"] = mc["barrier"]
-    arrays = dict(omega=curve["omega"], f_hz=f_hz, high_to_low=curve["high_to_low"], low_to_high=curve["low_to_high"])
+    arrays = dict(omega=curve["Omega"], f_hz=f_hz, high_to_low=curve["high_to_low"], low_to_high=curve["low_to_high"])
     settings = dict(count=count, f_n=F_N, **_quasipotential_settings())
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers,
                                              monte_carlo_fit=mc))

@@ -14,17 +14,6 @@ using namespace escapade;
 
 namespace {
 
-nlohmann::json fit_json(const FitResult& f) {
-  nlohmann::json values, errors;
-  for (std::size_t k = 0; k < f.names.size(); ++k) {
-    values[f.names[k]] = f.values[k];
-    errors[f.names[k]] = f.std_errors[k];
-  }
-  return {{"step", f.step},     {"algorithm", f.algorithm}, {"values", values}, {"std_errors", errors},
-          {"cost", f.cost},     {"rms", f.rms},             {"evaluations", f.evaluations},
-          {"stop_reason", f.stop_reason}, {"model", to_json(f.model)}};
-}
-
 void print_fit(const FitResult& f) {
   std::printf("%s step (%s, %d evaluations, %s): ", f.step.c_str(), f.algorithm.c_str(), f.evaluations, f.stop_reason.c_str());
   for (std::size_t k = 0; k < f.names.size(); ++k)
@@ -59,12 +48,12 @@ int main(int argc, char** argv) {
     nlohmann::json out = {{"version", version},
                           {"input", {{"path", input}, {"samples", data.omega.size()}, {"f_n", data.f_n}, {"a_p", data.a_p},
                                      {"branches_from_direction", data.branches_from_direction}}},
-                          {"analytic", fit_json(analytic)}};
+                          {"analytic", to_json(analytic)}};
     FitResult final_fit = analytic;
     if (!analytic_only) {
       final_fit = fit_numerical(data, analytic.model);
       print_fit(final_fit);
-      out["numerical"] = fit_json(final_fit);
+      out["numerical"] = to_json(final_fit);
     }
     out["model"] = to_json(final_fit.model);
     out["model"].erase("Omega");  // the identification says nothing about the forcing frequency

@@ -99,7 +99,10 @@ template <class S>
 nlohmann::json to_json(const PeriodicOrbit<S>& o) {
   nlohmann::json mu = nlohmann::json::array();
   for (int i = 0; i < S::dim; ++i) mu.push_back({o.multipliers[i].real(), o.multipliers[i].imag()});
+  nlohmann::json monodromy = nlohmann::json::array();
+  for (int i = 0; i < S::dim; ++i) monodromy.push_back(vector_json(o.monodromy.row(i)));
   return {{"section_point", vector_json(o.y0)},
+          {"monodromy", monodromy},
           {"stability", to_string(o.stability)},
           {"floquet_type", to_string(o.type)},
           {"floquet_multipliers", mu},
@@ -398,6 +401,17 @@ Table path_table(const EscapePath& path) {
   t.columns = {{"t", path.t, {}, false}, {"x", path.x, {}, false}, {"v", path.v, {}, false},
                {"u", path.u, {}, false}, {"action", path.action, {}, false}};
   return t;
+}
+
+nlohmann::json to_json(const FitResult& f) {
+  nlohmann::json values, errors;
+  for (std::size_t k = 0; k < f.names.size(); ++k) {
+    values[f.names[k]] = f.values[k];
+    errors[f.names[k]] = number(f.std_errors[k]);
+  }
+  return {{"step", f.step},     {"algorithm", f.algorithm}, {"values", values}, {"std_errors", errors},
+          {"cost", f.cost},     {"rms", f.rms},             {"evaluations", f.evaluations},
+          {"stop_reason", f.stop_reason}, {"model", to_json(f.model)}};
 }
 
 #define ESCAPADE_INSTANTIATE(M)                                                                                 \

@@ -1,9 +1,11 @@
-"""The Python layer over the binding: result objects, statistics against a plain numpy
-Kaplan-Meier and against escape_mc's JSON, error messages identical to the command's, progress,
-Ctrl-C and docstrings."""
+"""The Python layer over the binding: one schema with the commands (the same keys and values as
+escape_mc's JSON for the same seed), result objects, statistics against a plain numpy
+Kaplan-Meier, error messages identical to the command's, progress, Ctrl-C, pickling and
+docstrings."""
 import inspect
 import json
 import os
+import pickle
 import signal
 import subprocess
 import threading
@@ -20,65 +22,103 @@ def run(paper_model):
     return escapade.run_ensemble(paper_model, sigma=0.012, trials=48, periods=150, dt=1e-3, seed=7)
 
 
-def numpy_kaplan_meier(outcome, periods):
+def numpy_kaplan_meier(escaped, periods):
     """Product-limit estimate written out: at each escape period t, S *= 1 - d / n with n the
     trials whose period is >= t (censored and diverged trials are losses at their period)."""
-    times = np.unique(periods[outcome == 0])
+    times = np.unique(periods[escaped])
     s, out = 1.0, [1.0]
     for t in times:
         n = np.sum(periods >= t)
-        d = np.sum((periods == t) & (outcome == 0))
+        d = np.sum((periods == t) & escaped)
         s *= 1.0 - d / n
         out.append(s)
     return np.r_[0.0, times], np.array(out)
 
 
-def test_result_objects_are_dicts_with_a_summary(run):
+def test_result_objects_are_dicts_with_a_summary_and_attributes_at_every_level(run):
     assert isinstance(run, escapade.EnsembleResult) and isinstance(run, dict)
-    assert run.periods is run["periods"]
+    assert run.trials.periods is run["trials"]["periods"]
+    assert run.statistics.escape_rate.rate_per_period == run["statistics"]["escape_rate"]["rate_per_period"]
     text = repr(run)
     st = run["statistics"]
-    assert text.startswith("EnsembleResult(sigma=0.012")
+    assert text.startswith("EnsembleResult(duffing sigma=0.012")
     assert f"escaped {st['escaped']}, censored {st['censored']}, diverged {st['diverged']}" in text
-    assert "periods: array(48,) int64" in text
     with pytest.raises(AttributeError):
         run.no_such_key
+
+
+def test_the_trials_table_is_columns_of_numpy_arrays(run):
+    t = run["trials"]
+    assert list(t) == ["trial", "outcome", "periods", "x", "v"]
+    assert t["periods"].dtype == np.int64 and t["x"].dtype == np.float64
+    np.testing.assert_array_equal(t["trial"], np.arange(48))
+    # One outcome encoding, the CSV's: strings, compared elementwise.
+    assert set(np.unique(t["outcome"])) <= set(escapade.OUTCOMES)
+    assert (t["outcome"] == "escaped").sum() == run["statistics"]["escaped"]
 
 
 def test_settings_carry_parameters_seed_scheme_and_version(run):
     s = run["settings"]
     assert s["sigma"] == 0.012 and s["trials"] == 48 and s["periods"] == 150 and s["seed"] == 7
-    assert s["model"] == dict(eta=0.009, alpha=1.0, beta=-0.48, F=0.007, Omega=0.9)
+    assert s["model"] == dict(kind="duffing", eta=0.009, alpha=1.0, beta=-0.48, F=0.007, Omega=0.9, gamma=0.0, delta=0.0)
     assert s["scheme"] == "euler-maruyama" and s["version"] == escapade.__version__
     assert s["steps_per_period"] == round(escapade.Duffing().period / 1e-3)
+    # The record's model builds the model again.
+    assert escapade.Duffing(**s["model"]) == escapade.Duffing()
+    assert escapade.model_from_dict(run) == escapade.Duffing()
 
 
 def test_statistics_against_a_numpy_kaplan_meier(run):
-    st = run["statistics"]
+    st, t = run["statistics"], run["trials"]
+    escaped = t["outcome"] == "escaped"
     assert st["trials"] == 48
-    assert [st["escaped"], st["censored"], st["diverged"]] == np.bincount(run["outcome"], minlength=3).tolist()
-    t, s = numpy_kaplan_meier(run["outcome"], run["periods"])
-    np.testing.assert_array_equal(st["survival"]["time"], t)
-    np.testing.assert_allclose(st["survival"]["survival"], s, rtol=1e-12)
-    median = t[np.argmax(s <= 0.5)] if np.any(s <= 0.5) else np.nan
-    assert st["median"]["reached"] == bool(np.any(s <= 0.5))
-    np.testing.assert_equal(st["median"]["value"], median)
+    assert [st["escaped"], st["censored"], st["diverged"]] == [int(np.sum(t["outcome"] == o)) for o in escapade.OUTCOMES]
+    times, s = numpy_kaplan_meier(escaped, t["periods"])
+    km = st["survival_kaplan_meier"]
+    np.testing.assert_array_equal(km["time"], times)
+    np.testing.assert_allclose(km["survival"], s, rtol=1e-12)
+    median = times[np.argmax(s <= 0.5)] if np.any(s <= 0.5) else None
+    assert st["median_escape_period"]["reached"] == bool(np.any(s <= 0.5))
+    assert st["median_escape_period"]["value"] == median
     # The rate: escapes after the tail start over the exposure after it (exponential MLE).
     tail = run["settings"]["tail_start"]
-    events = np.sum((run["outcome"] == 0) & (run["periods"] > tail))
-    exposure = np.sum(np.clip(run["periods"] - tail, 0, None))
-    assert st["rate"]["events"] == events
-    assert st["rate"]["rate"] == pytest.approx(events / exposure, rel=1e-12)
-    assert st["rate"]["lower"] < st["rate"]["rate"] < st["rate"]["upper"]
+    events = np.sum(escaped & (t["periods"] > tail))
+    exposure = np.sum(np.clip(t["periods"] - tail, 0, None))
+    rate = st["escape_rate"]
+    assert rate["events"] == events
+    assert rate["rate_per_period"] == pytest.approx(events / exposure, rel=1e-12)
+    assert rate["lower"] < rate["rate_per_period"] < rate["upper"]
 
 
 def test_escape_statistics_of_the_arrays_is_the_runs(run):
-    again = escapade.escape_statistics(run["outcome"], run["periods"], tail_start=run["settings"]["tail_start"], seed=7)
-    for key in ("escaped", "censored", "diverged", "median", "lower_quartile", "upper_quartile", "rate"):
+    t = run["trials"]
+    again = escapade.escape_statistics(t["outcome"], t["periods"], tail_start=run["settings"]["tail_start"], seed=7,
+                                       horizon=run["settings"]["periods"])
+    for key in ("escaped", "censored", "diverged", "median_escape_period", "lower_quartile", "upper_quartile",
+                "escape_rate"):
         assert again[key] == run["statistics"][key], key
 
 
-def test_statistics_agree_with_escape_mc(escape_mc, tmp_path, paper_model):
+def _same(a, b, path=""):
+    """Equal records: the same keys at every level and the same values (arrays elementwise)."""
+    if isinstance(a, dict):
+        assert isinstance(b, dict) and set(a) == set(b), (path, sorted(set(a) ^ set(b)))
+        for k in a:
+            _same(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, (list, tuple, np.ndarray)):
+        a, b = np.asarray(a, dtype=object if np.asarray(a).dtype == object else None), np.asarray(b)
+        assert a.shape == b.shape, path
+        if a.dtype.kind in "fc" or b.dtype.kind in "fc":
+            np.testing.assert_array_equal(np.asarray(a, float), np.asarray(b, float), err_msg=path)
+        else:
+            assert a.tolist() == b.tolist(), path
+    else:
+        assert a == b, (path, a, b)
+
+
+def test_escape_mc_json_and_run_ensemble_are_one_schema(escape_mc, tmp_path, paper_model):
+    """Same seed, same settings: every key of the command's JSON is in the Python result with the
+    same value (the wall time aside), and the CSV's columns are the result's 'trials'."""
     args = dict(sigma=0.012, trials=40, periods=120, dt=1e-3, seed=9)
     r = subprocess.run([escape_mc, *[f"--{k}={v}" for k, v in args.items()], "--no-progress",
                         "--csv", str(tmp_path / "t.csv"), "--json", str(tmp_path / "s.json")],
@@ -86,25 +126,26 @@ def test_statistics_agree_with_escape_mc(escape_mc, tmp_path, paper_model):
     assert r.returncode == 0, r.stderr
     cli = json.loads((tmp_path / "s.json").read_text())
     py = escapade.run_ensemble(paper_model, **args)
-    assert cli["settings"]["steps_per_period"] == py["settings"]["steps_per_period"]
-    for key in ("escaped", "censored", "diverged"):
-        assert cli["statistics"][key] == py["statistics"][key]
-    assert cli["settings"]["scheme"] == py["settings"]["scheme"]
-    rate = cli["statistics"]["escape_rate"]
-    assert rate["rate_per_period"] == pytest.approx(py["statistics"]["rate"]["rate"], rel=1e-12)
-    assert rate["tail_start"] == py["statistics"]["rate"]["tail_start"]
-    assert rate["upper"] == pytest.approx(py["statistics"]["rate"]["upper"], rel=1e-12)
-    median = cli["statistics"]["median_escape_period"]
-    assert median["reached"] == py["statistics"]["median"]["reached"]
-    assert median["lower"] == py["statistics"]["median"]["lower"]
-    np.testing.assert_allclose(cli["survival_kaplan_meier"]["survival"], py["statistics"]["survival"]["survival"])
-    np.testing.assert_allclose(cli["survival_resampled"]["mean"], py["statistics"]["survival_resampled"]["mean"])
+    assert set(py) == set(cli) | {"trials"}
+    cli.pop("wall_seconds")
+    _same(cli, {k: v for k, v in py.items() if k not in ("trials", "wall_seconds")})
+    lines = [line for line in (tmp_path / "t.csv").read_text().splitlines() if not line.startswith("#")]
+    header, rows = lines[0].split(","), [line.split(",") for line in lines[1:]]
+    assert header == list(py["trials"])
+    for k, name in enumerate(header):
+        column = py["trials"][name]
+        cells = [row[k] for row in rows]
+        if column.dtype.kind == "U":
+            assert cells == column.tolist(), name
+        else:  # integers as integers, doubles with 17 digits: an exact round trip
+            np.testing.assert_array_equal(np.array(cells, dtype=column.dtype), column, err_msg=name)
 
 
 @pytest.mark.parametrize("flag, kwargs", [
     ("--sigma=-1", dict(sigma=-1.0)),
     ("--trials=0", dict(trials=0)),
     ("--dt=10", dict(dt=10.0)),
+    ("--scheme=leapfrog", dict(scheme="leapfrog")),
 ])
 def test_errors_have_the_commands_message(escape_mc, tmp_path, paper_model, flag, kwargs):
     r = subprocess.run([escape_mc, flag, "--csv", str(tmp_path / "t.csv"), "--json", str(tmp_path / "s.json")],
@@ -113,18 +154,45 @@ def test_errors_have_the_commands_message(escape_mc, tmp_path, paper_model, flag
     message = r.stderr.strip().removeprefix("escape_mc: error: ")
     args = dict(sigma=0.01, trials=2, periods=2, dt=1e-3)
     args.update(kwargs)
+    sigma = args.pop("sigma")
     with pytest.raises(ValueError) as e:
-        escapade.run_ensemble(paper_model, **args)
+        escapade.run_ensemble(paper_model, sigma, **args)
     assert str(e.value) == message
+
+
+def test_options_after_model_and_sigma_are_keywords_only(paper_model):
+    with pytest.raises(TypeError):
+        escapade.run_ensemble(paper_model, 0.01, 2, 2)
+
+
+def test_models_check_their_parameters():
+    with pytest.raises(ValueError, match="eta must be a finite number"):
+        escapade.Duffing(eta=float("nan"))
+    with pytest.raises(ValueError, match="'etaa' is not a parameter of duffing"):
+        escapade.Duffing(etaa=0.01)
+    m = escapade.Duffing()
+    with pytest.raises(ValueError, match="Omega must be positive"):
+        m.Omega = -1.0
+    assert m.Omega == 0.9  # a refused value leaves the model as it was
+
+
+def test_models_and_results_pickle(run):
+    for model in (escapade.Duffing(beta=0.3), escapade.DuffingOU(tau_c=0.2), escapade.DuffingBandpass(bandwidth=2.0)):
+        again = pickle.loads(pickle.dumps(model))
+        assert type(again) is type(model) and again == model
+    back = pickle.loads(pickle.dumps(run))
+    assert type(back) is escapade.EnsembleResult
+    np.testing.assert_array_equal(back.trials.periods, run.trials.periods)
+    assert back.statistics.escape_rate == run.statistics.escape_rate
 
 
 def test_other_errors_are_value_errors_with_their_message(paper_model):
     with pytest.raises(ValueError, match="^the box needs x_min < x_max$"):
         escapade.basins(paper_model, x_min=1.0, x_max=-1.0)
     with pytest.raises(ValueError, match="outcome and periods"):
-        escapade.escape_statistics(np.zeros(3, np.uint8), np.zeros(2, np.int64), tail_start=0)
-    with pytest.raises(ValueError, match="outcome codes"):
-        escapade.escape_statistics(np.full(2, 7, np.uint8), np.ones(2, np.int64), tail_start=0)
+        escapade.escape_statistics(["escaped"] * 3, np.zeros(2, np.int64), tail_start=0)
+    with pytest.raises(ValueError, match="an outcome is 'escaped', 'censored' or 'diverged', not 'gone'"):
+        escapade.escape_statistics(["gone", "escaped"], np.ones(2, np.int64), tail_start=0)
 
 
 def test_progress_callback_counts_trial_periods(paper_model):
@@ -162,15 +230,20 @@ def test_ctrl_c_raises_keyboard_interrupt_promptly(paper_model, call):
     """SIGINT 3 s into the run (past the set-up of attractors and capture balls, about a second,
     which does not poll): KeyboardInterrupt within a second (the poll is every 0.1 s, a period of
     a lane block a few hundredths), though the runs take far longer (the ensemble about half a
-    minute on two cores, the basins ten seconds)."""
+    minute on two cores, the basins ten seconds). The ensemble's interrupt carries the trials
+    done so far, the running ones censored where they stopped, as escape_mc writes them."""
     if threading.current_thread() is not threading.main_thread():
-        pytest.skip("signals reach the main thread only")
+        pytest.fail("signals reach the main thread only: run pytest in the main thread")
     sent = []
     timer = threading.Timer(3.0, lambda: (sent.append(time.perf_counter()), os.kill(os.getpid(), signal.SIGINT)))
     timer.start()
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt) as e:
         call(paper_model)
     assert sent and time.perf_counter() - sent[0] < 1.0
+    partial = getattr(e.value, "result", None)
+    if partial is not None:
+        assert isinstance(partial, escapade.EnsembleResult) and partial["interrupted"] is True
+        assert partial["statistics"]["trials"] == 64 and partial["statistics"]["censored"] >= 1
 
 
 def test_every_public_function_has_a_docstring():

@@ -21,8 +21,9 @@ def basin():
 def test_labels_and_legend(basin):
     assert basin["labels"].shape == (61, 61) and basin["labels"].dtype == np.uint8
     assert basin["legend"] == ["low", "high", "diverged", "undetermined"]
-    assert basin["fractions"].sum() == pytest.approx(1.0)
-    assert 0 < basin["fractions"][1] < basin["fractions"][0]  # the high basin is the smaller one
+    assert sum(basin["fractions"].values()) == pytest.approx(1.0)
+    assert list(basin["fractions"]) == sorted(basin["legend"])  # one fraction per label, by name
+    assert 0 < basin["fractions"]["high"] < basin["fractions"]["low"]  # the high basin is the smaller one
 
 
 def test_command_writes_the_same_labels_as_npy(basin, tmp_path):

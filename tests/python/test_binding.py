@@ -19,6 +19,12 @@ def scipy_period_map(model, y0):
     return sol.y[:, -1]
 
 
+def complex_multipliers(orbit):
+    """The record's Floquet multipliers, rows of (real, imaginary), as complex numbers."""
+    mu = orbit["floquet_multipliers"]
+    return mu[:, 0] + 1j * mu[:, 1]
+
+
 def test_orbits_are_fixed_points_of_scipys_period_map(paper_model):
     orbits = escapade.periodic_orbits(paper_model)
     assert [o["stability"] for o in orbits] == ["stable", "saddle", "stable"]
@@ -36,7 +42,7 @@ def test_multipliers_match_a_finite_difference_monodromy(paper_model):
     monodromy = np.column_stack(columns)
     np.testing.assert_allclose(saddle["monodromy"], monodromy, atol=1e-6)
     expected = sorted(np.linalg.eigvals(monodromy), key=abs, reverse=True)
-    np.testing.assert_allclose(saddle["multipliers"], expected, atol=1e-6)
+    np.testing.assert_allclose(complex_multipliers(saddle), expected, atol=1e-6)
 
 
 def test_no_bistability_is_a_value_error():
@@ -53,11 +59,11 @@ def test_bad_arguments_are_value_errors(paper_model):
         escapade.run_ensemble(paper_model, sigma=0.01, trials=2, periods=2, dt=1e-3, start="middle")
 
 
-def test_ensemble_arrays_and_thread_invariance(paper_model):
+def test_ensemble_table_and_thread_invariance(paper_model):
     kwargs = dict(sigma=0.012, trials=24, periods=80, dt=1e-3, seed=3)
-    one = escapade.run_ensemble(paper_model, threads=1, **kwargs)
-    two = escapade.run_ensemble(paper_model, threads=2, **kwargs)
-    assert one["trial"].dtype == np.uint32 and one["periods"].dtype == np.int64 and one["outcome"].dtype == np.uint8
+    one = escapade.run_ensemble(paper_model, threads=1, **kwargs)["trials"]
+    two = escapade.run_ensemble(paper_model, threads=2, **kwargs)["trials"]
+    assert one["trial"].dtype == np.int64 and one["periods"].dtype == np.int64 and one["outcome"].dtype.kind == "U"
     assert one["x"].shape == (24,)
     np.testing.assert_array_equal(one["trial"], np.arange(24))
     for key in ("outcome", "periods", "x", "v"):
@@ -82,15 +88,15 @@ def test_escape_periods_agree_with_a_plain_numpy_euler_maruyama(paper_model):
     sigma, dt, seed, trials, horizon = 0.018, 1e-3, 11, 32, 60
     run = escapade.run_ensemble(paper_model, sigma=sigma, trials=trials, periods=horizon, dt=dt, seed=seed)
     problem = run["problem"]
-    n, dt_eff = run["steps_per_period"], run["dt_eff"]
+    n, dt_eff = run["settings"]["steps_per_period"], run["settings"]["dt_eff"]
     assert dt_eff == pytest.approx(paper_model.period / round(paper_model.period / dt), rel=1e-15)
 
     m = paper_model
     forcing = m.F * np.cos(m.Omega * (np.arange(n) * dt_eff))
-    x = np.full(trials, problem["high"]["section_point"][0])
-    v = np.full(trials, problem["high"]["section_point"][1])
+    x = np.full(trials, problem["attractors"]["high"]["section_point"][0])
+    v = np.full(trials, problem["attractors"]["high"]["section_point"][1])
     escape = np.full(trials, -1)
-    center, radius = problem["capture_center"], problem["capture_radius"]
+    center, radius = problem["escape_criterion"]["capture_center"], problem["escape_criterion"]["capture_radius"]
     for period in range(1, horizon + 1):
         z = np.stack([escapade.normals(seed, t, n, (period - 1) * n, n) for t in range(trials)], axis=1)
         for k in range(n):
@@ -102,7 +108,8 @@ def test_escape_periods_agree_with_a_plain_numpy_euler_maruyama(paper_model):
         x[escape > 0], v[escape > 0] = 0.0, 0.0
         if np.all(escape > 0):
             break
-    ours = np.where(run["outcome"] == 0, run["periods"], -1)
+    t = run["trials"]
+    ours = np.where(t["outcome"] == "escaped", t["periods"], -1)
     assert (escape > 0).sum() >= 16  # enough escapes for the comparison to mean something
     assert (ours == escape).sum() >= trials - 1
     assert np.all(np.abs(ours - escape)[(ours > 0) & (escape > 0)] <= 1)
@@ -110,8 +117,8 @@ def test_escape_periods_agree_with_a_plain_numpy_euler_maruyama(paper_model):
 
 def test_replay_matches_the_ensemble_row(paper_model):
     kwargs = dict(sigma=0.012, periods=80, dt=1e-3, seed=5)
-    run = escapade.run_ensemble(paper_model, trials=20, **kwargs)
+    run = escapade.run_ensemble(paper_model, trials=20, **kwargs)["trials"]
     r = escapade.replay_trial(paper_model, trial=13, **kwargs)
-    assert r["periods"] == run["periods"][13]
-    assert r["section_points"].shape == (r["periods"], 2)
+    assert r["periods"] == run["periods"][13] and r["outcome"] == run["outcome"][13]
+    assert r["section_points"].shape == (r["periods"], 2) and r["state_names"] == ["x", "v"]
     np.testing.assert_array_equal(r["section_points"][-1], [run["x"][13], run["v"][13]])

@@ -59,7 +59,7 @@ def test_outputs_carry_their_settings_and_agree_with_the_binding(escape_mc, tmp_
     settings = summary["settings"]
     assert settings["seed"] == 4 and settings["version"] == escapade.__version__
     assert settings["scheme"] == "euler-maruyama" and settings["sigma"] == 0.018
-    assert settings["dt_eff"] == pytest.approx(settings["model"]["period"] / settings["steps_per_period"], rel=1e-15)
+    assert settings["dt_eff"] == pytest.approx(settings["period"] / settings["steps_per_period"], rel=1e-15)
     stats = summary["statistics"]
     assert stats["escaped"] + stats["censored"] + stats["diverged"] == 20
 
@@ -69,10 +69,10 @@ def test_outputs_carry_their_settings_and_agree_with_the_binding(escape_mc, tmp_
     rows = list(csv.DictReader(line for line in text if not line.startswith("#")))
     assert len(rows) == 20
 
-    py = escapade.run_ensemble(escapade.Duffing(), sigma=0.018, trials=20, periods=60, dt=1e-3, seed=4)
+    py = escapade.run_ensemble(escapade.Duffing(), sigma=0.018, trials=20, periods=60, dt=1e-3, seed=4)["trials"]
     np.testing.assert_array_equal([int(row["periods"]) for row in rows], py["periods"])
-    np.testing.assert_array_equal([escapade.OUTCOMES.index(row["outcome"]) for row in rows], py["outcome"])
-    assert stats["escaped"] == int((py["outcome"] == 0).sum())
+    np.testing.assert_array_equal([row["outcome"] for row in rows], py["outcome"])
+    assert stats["escaped"] == int((py["outcome"] == "escaped").sum())
 
 
 def test_interrupt_writes_what_was_done(escape_mc, tmp_path):

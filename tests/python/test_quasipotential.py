@@ -17,7 +17,7 @@ def high_to_low(paper_model):
 
 def test_binding_and_command_line_give_the_same_barrier_and_path(quasipotential_cli, high_to_low, tmp_path):
     out = tmp_path / "qp"
-    r = subprocess.run([quasipotential_cli, "--direction", "high-to-low", "--method", "shooting", "--out", str(out)],
+    r = subprocess.run([quasipotential_cli, "--direction", "high_to_low", "--method", "shooting", "--out", str(out)],
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     summary = json.loads((tmp_path / "qp.json").read_text())
@@ -28,14 +28,14 @@ def test_binding_and_command_line_give_the_same_barrier_and_path(quasipotential_
         header = f.readline()
         assert header.startswith("# quasipotential path; settings: ")
         rows = list(csv.DictReader(f))
-    path = high_to_low["shooting"]["path"]
+    path = high_to_low["paths"]["shooting"]
     assert len(rows) == len(path["t"])
     assert float(rows[-1]["action"]) == pytest.approx(path["action"][-1], rel=1e-15)
 
 
 def test_path_action_is_the_integral_of_half_u_squared(high_to_low):
     # The path's own bookkeeping against the trapezoid rule on its control: S = 1/2 int u^2 dt.
-    p = high_to_low["shooting"]["path"]
+    p = high_to_low["paths"]["shooting"]
     integral = p["action"][0] + np.sum(0.5 * np.diff(p["t"]) * 0.5 * (p["u"][1:] ** 2 + p["u"][:-1] ** 2))
     assert integral == pytest.approx(p["action"][-1], rel=1e-4)
     assert p["action"][-1] == pytest.approx(high_to_low["barrier"], rel=1e-12)
@@ -55,8 +55,8 @@ def test_barrier_fit_against_numpy_weighted_polyfit():
     slope, intercept = np.polyfit(1 / sigma**2, np.log(rate), 1, w=np.sqrt(events))
     assert fit["barrier"] == pytest.approx(-slope, rel=1e-10)
     assert fit["log_prefactor"] == pytest.approx(intercept, rel=1e-10)
-    assert fit["barrier_low"] < fit["barrier"] < fit["barrier_high"]
-    assert fit["sigma"] == (0.003, 0.0049)
+    assert fit["lower"] < fit["barrier"] < fit["upper"]
+    assert fit["sigma_window"].tolist() == [0.003, 0.0049]
 
 
 @pytest.mark.parametrize("call, message", [
@@ -92,7 +92,7 @@ def test_command_line_fits_the_escape_mc_rates_beside_the_barrier(quasipotential
         events.append(summary["statistics"]["escape_rate"]["events"])
         sigma.append(float(s))
         summaries.append(str(j))
-    r = subprocess.run([quasipotential_cli, "--direction", "high-to-low", "--method", "shooting",
+    r = subprocess.run([quasipotential_cli, "--direction", "high_to_low", "--method", "shooting",
                         "--out", str(tmp_path / "qp"), "--mc-summary", *summaries],
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr

@@ -94,9 +94,9 @@ def test_the_barrier_fit_agrees_with_the_paper(out):
     d, meta = data(out, "log_rate_vs_inverse_sigma2")
     fit = meta["fit"]
     assert np.all(np.diff(d["rate"]) > 0)
-    assert fit["barrier_low"] < fit["barrier"] < fit["barrier_high"]
+    assert fit["lower"] < fit["barrier"] < fit["upper"]
     # The paper's Monte Carlo fit, U = 4.2e-5 (and 4.21e-5 by minimum action), within our 95% interval.
-    assert fit["barrier_low"] < 4.2e-5 < fit["barrier_high"]
+    assert fit["lower"] < 4.2e-5 < fit["upper"]
 
 
 def test_the_barrier_fit_recovers_a_known_line():
@@ -110,7 +110,7 @@ def test_the_barrier_fit_recovers_a_known_line():
 
 def test_escapes_slow_down_and_the_high_basin_grows_with_frequency(out):
     d, meta = data(out, "escape_vs_frequency")
-    escaped = [np.mean(d[f"outcome_{i}"] == 0) for i in range(len(d["frequencies_hz"]))]
+    escaped = [np.mean(d[f"outcome_{i}"] == "escaped") for i in range(len(d["frequencies_hz"]))]
     assert np.all(np.diff(escaped) <= 0) and escaped[0] > 0.9 and escaped[-1] < 0.5
     b, _ = data(out, "basins_frequencies")
     legend = list(b["legend"])
@@ -139,7 +139,7 @@ def test_the_escape_paths_show_the_asymmetry_and_end_at_the_saddle(out):
         assert abs(shooting - direct) < 1e-3 * direct  # two independent methods
         assert d[f"{direction}_action"][-1] == pytest.approx(shooting, rel=1e-12)
     # The optimal path leaves the basin next to the saddle orbit, which lies on its boundary.
-    saddle = escapade.attractors(escapade.Duffing())["saddle"]["section_point"]
+    saddle = escapade.attractors(escapade.Duffing())["attractors"]["saddle"]["section_point"]
     m = escapade.Duffing()
     for direction in ("high_to_low", "low_to_high"):
         t, x, v = d[f"{direction}_t"], d[f"{direction}_x"], d[f"{direction}_v"]

@@ -9,6 +9,7 @@
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/mc/statistics.hpp"
 #include "escapade/quasipotential/quasipotential.hpp"
+#include "escapade/sysid/fit.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -104,5 +105,10 @@ template <class S>
 nlohmann::json to_json(const Quasipotential<S>& q);
 nlohmann::json to_json(const BarrierFit& f);
 Table path_table(const EscapePath& path);
+
+// ---- system identification ----------------------------------------------------------------------
+
+// One step's fit: its values, standard errors, cost and the fitted model.
+nlohmann::json to_json(const FitResult& fit);
 
 }  // namespace escapade

@@ -1,0 +1,71 @@
+// Basins of attraction: the basins command's JSON sidecar with the label grid as a numpy array.
+#include "bind.hpp"
+
+#include "escapade/basins/basins.hpp"
+#include "escapade/continuation/frequency_response.hpp"
+#include "escapade/io/records.hpp"
+
+#include <pybind11/stl.h>
+
+#include <algorithm>
+
+namespace escapade::bindings {
+
+namespace {
+
+template <class S>
+py::dict basins(const S& model, int nx, int nv, double x_min, double x_max, double v_min, double v_max, double phase,
+                int max_periods, int steps_per_period, double divergence_bound, int threads, const py::object& progress) {
+  BasinSettings s;
+  s.nx = nx;
+  s.nv = nv;
+  s.x_min = x_min;
+  s.x_max = x_max;
+  s.v_min = v_min;
+  s.v_max = v_max;
+  s.phase = phase;
+  s.max_periods = max_periods;
+  s.steps_per_period = steps_per_period;
+  s.divergence_bound = divergence_bound;
+  s.threads = threads;
+  validate(s);
+  validate_model(model);
+  Progress p;
+  p.total = std::int64_t(nx) * nv;
+  std::vector<PeriodicOrbit<S>> orbits;
+  const BasinResult<S> r = watched(
+      [&] {
+        orbits = continued_orbits(model);
+        std::vector<PeriodicOrbit<S>> stable;
+        for (const PeriodicOrbit<S>& o : orbits)
+          if (o.stability == Stability::stable) stable.push_back(o);
+        if (stable.empty()) throw std::invalid_argument("no stable period-1 orbit at this Omega");
+        return compute_basins(model, stable, s, &p);
+      },
+      p, progress);
+  py::dict d = to_python(to_json(r, orbits));
+  py::array_t<std::uint8_t> labels({py::ssize_t(nv), py::ssize_t(nx)});
+  std::copy(r.labels.begin(), r.labels.end(), labels.mutable_data());
+  d["labels"] = labels;
+  d["x"] = numpy(r.x);
+  d["v"] = numpy(r.v);
+  return d;
+}
+
+}  // namespace
+
+void bind_basins(py::module_& m) {
+  for_models([&](auto tag) {
+    using S = typename decltype(tag)::type;
+    m.def("basins", &basins<S>, py::arg("model"), py::kw_only(), py::arg("nx") = 401, py::arg("nv") = 401,
+          py::arg("x_min") = -1.5, py::arg("x_max") = 1.5, py::arg("v_min") = -1.5, py::arg("v_max") = 1.5,
+          py::arg("phase") = 0.0, py::arg("max_periods") = 3000, py::arg("steps_per_period") = 128,
+          py::arg("divergence_bound") = 10.0, py::arg("threads") = 0, py::arg("progress") = py::none(),
+          "Basins of attraction on the section at `phase`: the basins command's JSON (settings, axes,\n"
+          "attractors, legend, fractions) with labels[i, j] for (x[j], v[i]) as a numpy array, one label per\n"
+          "stable orbit (see 'legend'), then diverged, then undetermined. Releases the GIL; progress(done,\n"
+          "total) counts decided grid points; Ctrl-C stops the run.");
+  });
+}
+
+}  // namespace escapade::bindings

@@ -1,0 +1,111 @@
+// The models as Python classes: keyword construction from their parameters (checked: finite, and
+// no unknown names), attribute access, to_dict() (the "model" object of every output, its kind
+// included, so Model(**record["model"]) round-trips), equality and pickling.
+#include "bind.hpp"
+
+#include "escapade/io/records.hpp"
+
+#include <pybind11/stl.h>
+
+#include <string>
+
+namespace escapade::bindings {
+
+namespace {
+
+template <class S>
+S model_from_kwargs(const py::kwargs& kwargs) {
+  S model = model_from_json<S>(to_json_value(kwargs), std::string(S::kind) + " model");
+  validate_model(model);
+  return model;
+}
+
+template <class S>
+std::string model_repr(const char* name, const S& model) {
+  std::string out = std::string(name) + "(";
+  for (std::size_t i = 0; i < S::parameters.size(); ++i)
+    out += std::string(i ? ", " : "") + S::parameters[i].name + "=" +
+           py::repr(py::float_(model.*S::parameters[i].member)).cast<std::string>();
+  return out + ")";
+}
+
+template <class S>
+void bind_model(py::module_& m, const char* name) {
+  std::string doc = std::string(S::equation) + "\n\nParameters (keywords):";
+  for (const Parameter<S>& p : S::parameters) doc += std::string("\n  ") + p.name + ": " + p.help;
+  py::class_<S> c(m, name, doc.c_str());
+  c.def(py::init([](const py::kwargs& kwargs) { return model_from_kwargs<S>(kwargs); }),
+        "The model with the given parameters (keywords; the rest keep their defaults).");
+  for (const Parameter<S>& p : S::parameters) {
+    double S::*member = p.member;
+    const std::string pname = p.name;
+    c.def_property(
+        p.name, [member](const S& s) { return s.*member; },
+        [member, pname](S& s, double value) {
+          S changed = s;
+          changed.*member = value;
+          validate_model(changed);
+          s = changed;
+        },
+        p.help);
+  }
+  c.def_property_readonly_static("kind", [](const py::object&) { return S::kind; }, "the model's name in every output");
+  c.def_property_readonly_static("dim", [](const py::object&) { return S::dim; }, "state dimension");
+  c.def_property_readonly_static(
+      "state_names", [](const py::object&) { return std::vector<std::string>(S::state_names.begin(), S::state_names.end()); },
+      "the state's components, in order");
+  c.def_property_readonly_static("parameters", [](const py::object&) {
+    std::vector<std::string> names;
+    for (const Parameter<S>& p : S::parameters) names.push_back(p.name);
+    return names;
+  }, "the parameters' names");
+  c.def_property_readonly("period", [](const S& s) { return period(s); }, "forcing period 2 pi / Omega");
+  c.def("to_dict", [](const S& s) { return to_python(to_json(s)); }, "{'kind': ..., every parameter}");
+  c.def(
+      "replace", [](const S& s, const py::kwargs& kwargs) {
+        S changed = model_from_json<S>(to_json_value(kwargs), std::string(S::kind) + " model", s);
+        validate_model(changed);
+        return changed;
+      },
+      "A copy with the given parameters changed.");
+  c.def("__repr__", [name](const S& s) { return model_repr(name, s); });
+  c.def("__eq__", [](const S& a, const S& b) { return to_json(a) == to_json(b); });
+  c.def(py::pickle([](const S& s) { return to_python(to_json(s)); },
+                   [](const py::dict& d) {
+                     S model = model_from_json<S>(to_json_value(d), std::string(S::kind) + " model");
+                     validate_model(model);
+                     return model;
+                   }));
+}
+
+}  // namespace
+
+void bind_models(py::module_& m) {
+#define ESCAPADE_BIND_MODEL(M) bind_model<M>(m, #M);
+  ESCAPADE_MODELS(ESCAPADE_BIND_MODEL)
+#undef ESCAPADE_BIND_MODEL
+  m.def(
+      "model_from_dict",
+      [](const py::dict& record) {
+        // The model object first: a record's other contents (arrays) are not the model's business.
+        py::dict d = record;
+        if (record.contains("model") && py::isinstance<py::dict>(record["model"])) {
+          d = record["model"];
+        } else if (record.contains("settings") && py::isinstance<py::dict>(record["settings"]) &&
+                   record["settings"].cast<py::dict>().contains("model")) {
+          d = record["settings"]["model"];
+        }
+        const nlohmann::json j = to_json_value(d);
+        return with_model_kind<py::object>(model_kind(j), [&](auto tag) {
+          using S = typename decltype(tag)::type;
+          S model = model_from_json<S>(j, "model");
+          validate_model(model);
+          return py::cast(model);
+        });
+      },
+      py::arg("record"),
+      "The model of a record: a dict of its parameters with its 'kind', or any output holding one under\n"
+      "'model' or 'settings.model'.");
+}
+
+}  // namespace escapade::bindings

@@ -1,0 +1,144 @@
+// Periodic orbits and their continuation: shooting, every period-1 orbit at Omega, the response
+// curve through its folds (in Omega or any continuable parameter), and the cubic oscillator's
+// analytic curves beside them.
+#include "bind.hpp"
+
+#include "escapade/continuation/frequency_response.hpp"
+#include "escapade/core/orbit/attractors.hpp"
+#include "escapade/io/records.hpp"
+#include "escapade/models/duffing_analytic.hpp"
+
+#include <pybind11/stl.h>
+
+#include <string>
+
+namespace escapade::bindings {
+
+namespace {
+
+template <class S>
+py::list orbit_list(const std::vector<PeriodicOrbit<S>>& orbits) {
+  py::list out;
+  for (const PeriodicOrbit<S>& o : orbits) out.append(to_python(to_json(o)));
+  return out;
+}
+
+template <class S>
+py::dict response(const S& model, const ContinuationSettings& s) {
+  const FrequencyResponse<S> r = watched([&] { return continue_frequency_response(model, s); });
+  py::dict d = to_python(to_json(r));
+  d["curve"] = to_python(response_table(r));
+  return d;
+}
+
+ContinuationSettings continuation_settings(const std::string& parameter, double lower, double upper, double f_n,
+                                           double max_step, int steps_per_period) {
+  ContinuationSettings s;
+  s.parameter = parameter;
+  s.lower = lower;
+  s.upper = upper;
+  s.f_n = f_n;
+  s.max_step = max_step;
+  s.steps_per_period = steps_per_period;
+  if (steps_per_period < 16) throw std::invalid_argument("steps_per_period must be at least 16");
+  return s;
+}
+
+py::dict curve_dict(const AnalyticCurve& c) {
+  py::dict d;
+  d["amplitude"] = numpy(c.amplitude);
+  d["omega"] = numpy(c.omega);
+  d["sign"] = py::array_t<int>(c.sign.size(), c.sign.data());
+  return d;
+}
+
+py::dict folds_dict(const AnalyticFolds& f) {
+  py::dict d;
+  d["omega"] = numpy(f.omega);
+  d["amplitude"] = numpy(f.amplitude);
+  return d;
+}
+
+template <class S>
+void bind_for(py::module_& m) {
+  m.def(
+      "periodic_orbits",
+      [](const S& model, int steps_per_period) {
+        ShootingOptions opt;
+        opt.steps_per_period = steps_per_period;
+        validate_model(model);
+        return orbit_list(watched([&] { return find_period_one_orbits(model, opt); }));
+      },
+      py::arg("model"), py::kw_only(), py::arg("steps_per_period") = 2048,
+      "All period-1 orbits found by shooting from the model's guesses, sorted by amplitude.");
+  m.def(
+      "shoot",
+      [](const S& model, const std::vector<double>& guess, int steps_per_period) -> py::object {
+        if (int(guess.size()) != S::dim)
+          throw std::invalid_argument("guess must hold the " + std::to_string(S::dim) + " components of the state");
+        validate_model(model);
+        ShootingOptions opt;
+        opt.steps_per_period = steps_per_period;
+        typename S::State g;
+        for (int i = 0; i < S::dim; ++i) g[i] = guess[std::size_t(i)];
+        const auto o = shoot(model, g, opt);
+        if (!o) return py::none();
+        return to_python(to_json(*o));
+      },
+      py::arg("model"), py::arg("guess"), py::kw_only(), py::arg("steps_per_period") = 2048,
+      "Newton on the period map from a section point; None if it does not converge.");
+  m.def(
+      "continued_orbits",
+      [](const S& model) {
+        validate_model(model);
+        return orbit_list(watched([&] { return continued_orbits(model); }));
+      },
+      py::arg("model"), "Every period-1 orbit at model.Omega, located on the continued curve (robust near folds).");
+  m.def(
+      "frequency_response",
+      [](const S& model, double omega_min, double omega_max, double f_n, double max_step, int steps_per_period) {
+        return response(model, continuation_settings("Omega", omega_min, omega_max, f_n, max_step, steps_per_period));
+      },
+      py::arg("model"), py::kw_only(), py::arg("omega_min") = 0.75, py::arg("omega_max") = 1.05, py::arg("f_n") = 20.0,
+      py::arg("max_step") = 0.02, py::arg("steps_per_period") = 1024,
+      "The period-1 frequency response by pseudo-arclength continuation in Omega: frequency_response's JSON\n"
+      "(folds, period doublings, settings) and its CSV's columns under 'curve'.");
+  m.def(
+      "continuation",
+      [](const S& model, const std::string& parameter, double lower, double upper, double max_step,
+         int steps_per_period) {
+        return response(model, continuation_settings(parameter, lower, upper, 20.0, max_step, steps_per_period));
+      },
+      py::arg("model"), py::arg("parameter"), py::arg("lower"), py::arg("upper"), py::kw_only(),
+      py::arg("max_step") = 0.02, py::arg("steps_per_period") = 1024,
+      "The period-1 orbits continued in any continuable parameter (F, beta, ...) over [lower, upper], as\n"
+      "frequency_response gives them for Omega.");
+}
+
+}  // namespace
+
+void bind_orbits(py::module_& m) {
+  for_models([&](auto tag) { bind_for<typename decltype(tag)::type>(m); });
+  m.def(
+      "nayfeh_curve",
+      [](double beta, double F0, double eta, int points) { return curve_dict(nayfeh_curve(beta, F0, eta, points)); },
+      py::arg("beta"), py::arg("F0"), py::arg("eta"), py::kw_only(), py::arg("points") = 2000,
+      "Nayfeh's first-order curve Omega = 1 + 3/8 beta A^2 +- sqrt(F0^2/(4A^2) - eta^2/4).");
+  m.def(
+      "nayfeh_folds", [](double beta, double F0, double eta) { return folds_dict(nayfeh_folds(beta, F0, eta)); },
+      py::arg("beta"), py::arg("F0"), py::arg("eta"), "The folds of Nayfeh's curve.");
+  m.def(
+      "harmonic_balance_curve",
+      [](const Duffing& model, int points) { return curve_dict(harmonic_balance_curve(model, points)); },
+      py::arg("model"), py::kw_only(), py::arg("points") = 2000,
+      "Single-term harmonic balance keeping the full alpha - Omega^2 term (the cubic oscillator).");
+  m.def(
+      "harmonic_balance_folds",
+      [](const Duffing& model, double omega_min, double omega_max) {
+        return folds_dict(harmonic_balance_folds(model, omega_min, omega_max));
+      },
+      py::arg("model"), py::kw_only(), py::arg("omega_min") = 0.3, py::arg("omega_max") = 2.0,
+      "The folds of the harmonic-balance curve.");
+}
+
+}  // namespace escapade::bindings
