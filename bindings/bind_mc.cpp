@@ -16,9 +16,10 @@ namespace escapade::bindings {
 
 namespace {
 
-EnsembleSettings settings(double sigma, std::uint32_t trials, std::int64_t periods, double dt, const std::string& scheme,
-                          std::uint64_t seed, int threads, std::uint32_t first_trial) {
+EnsembleSettings settings(double sigma, std::uint32_t trials, std::int64_t periods, double dt, std::int64_t steps,
+                          const std::string& scheme, std::uint64_t seed, int threads, std::uint32_t first_trial) {
   EnsembleSettings s;
+  s.steps_per_period = steps;
   s.sigma = sigma;
   s.trials = trials;
   s.periods = periods;
@@ -40,10 +41,10 @@ py::dict ensemble_dict(const EscapeProblem<S>& problem, const EnsembleSettings& 
 
 template <class S>
 py::dict ensemble(const S& model, double sigma, std::uint32_t trials, std::int64_t periods, double dt,
-                  const std::string& scheme, std::uint64_t seed, int threads, const std::string& start,
+                  std::int64_t steps_per_period, const std::string& scheme, std::uint64_t seed, int threads, const std::string& start,
                   double capture_radius, double divergence_bound, std::uint32_t first_trial, double tail_start,
                   const py::object& progress) {
-  const EnsembleSettings s = settings(sigma, trials, periods, dt, scheme, seed, threads, first_trial);
+  const EnsembleSettings s = settings(sigma, trials, periods, dt, steps_per_period, scheme, seed, threads, first_trial);
   validate(s, model);
   const StartAttractor from = start_named(start);
   EscapeProblem<S> problem;
@@ -71,9 +72,9 @@ py::dict ensemble(const S& model, double sigma, std::uint32_t trials, std::int64
 
 template <class S>
 py::dict replay(const S& model, double sigma, std::uint32_t trial, std::int64_t periods, double dt,
-                const std::string& scheme, std::uint64_t seed, const std::string& start, double capture_radius,
+                std::int64_t steps_per_period, const std::string& scheme, std::uint64_t seed, const std::string& start, double capture_radius,
                 double divergence_bound) {
-  const EnsembleSettings s = settings(sigma, 1, periods, dt, scheme, seed, 1, trial);
+  const EnsembleSettings s = settings(sigma, 1, periods, dt, steps_per_period, scheme, seed, 1, trial);
   validate(s, model);
   const StartAttractor from = start_named(start);
   const TrialReplay<S> r = watched([&] {
@@ -95,8 +96,8 @@ py::dict replay(const S& model, double sigma, std::uint32_t trial, std::int64_t 
 template <class S>
 void bind_for(py::module_& m) {
   m.def("run_ensemble", &ensemble<S>, py::arg("model"), py::arg("sigma"), py::kw_only(), py::arg("trials") = 200,
-        py::arg("periods") = 5000, py::arg("dt") = 1e-4, py::arg("scheme") = "euler-maruyama", py::arg("seed") = 1,
-        py::arg("threads") = 0, py::arg("start") = "high", py::arg("capture_radius") = 0.0,
+        py::arg("periods") = 5000, py::arg("dt") = 1e-4, py::arg("steps_per_period") = 0,
+        py::arg("scheme") = "euler-maruyama", py::arg("seed") = 1, py::arg("threads") = 0, py::arg("start") = "high", py::arg("capture_radius") = 0.0,
         py::arg("divergence_bound") = 10.0, py::arg("first_trial") = 0, py::arg("tail_start") = -1.0,
         py::arg("progress") = py::none(),
         "Monte Carlo escape trials: escape_mc's summary (settings, problem, statistics, interrupted,\n"
@@ -104,8 +105,8 @@ void bind_for(py::module_& m) {
         "called in trial-periods a few times a second; Ctrl-C stops the run and raises KeyboardInterrupt\n"
         "carrying the partial result as its .result.");
   m.def("replay_trial", &replay<S>, py::arg("model"), py::arg("sigma"), py::arg("trial"), py::kw_only(),
-        py::arg("periods") = 5000, py::arg("dt") = 1e-4, py::arg("scheme") = "euler-maruyama", py::arg("seed") = 1,
-        py::arg("start") = "high", py::arg("capture_radius") = 0.0, py::arg("divergence_bound") = 10.0,
+        py::arg("periods") = 5000, py::arg("dt") = 1e-4, py::arg("steps_per_period") = 0,
+        py::arg("scheme") = "euler-maruyama", py::arg("seed") = 1, py::arg("start") = "high", py::arg("capture_radius") = 0.0, py::arg("divergence_bound") = 10.0,
         "One trial alone, with its section point after every period.");
   m.def(
       "attractors",

@@ -9,6 +9,7 @@ from ._core import (  # noqa: F401
     Duffing,
     DuffingBandpass,
     DuffingOU,
+    Helmholtz,
     __version__,
     attractors,
     barrier_fit,
@@ -49,5 +50,5 @@ from ._results import (  # noqa: F401
 )
 
 OUTCOMES = ("escaped", "censored", "diverged")
-MODELS = (Duffing, DuffingOU, DuffingBandpass)
+MODELS = (Duffing, DuffingOU, DuffingBandpass, Helmholtz)
 SCHEMES = ("euler-maruyama", "semi-implicit-euler-maruyama")

@@ -9,9 +9,9 @@ from ._results import (BasinsResult, EnsembleResult, FrequencyResponseResult, Pr
                        ReplayResult, Result, SweepResult)
 
 
-def run_ensemble(model, sigma, *, trials=200, periods=5000, dt=1e-4, scheme="euler-maruyama", seed=1, threads=0,
-                 start="high", capture_radius=0.0, divergence_bound=10.0, first_trial=0, tail_start=-1.0,
-                 progress=None):
+def run_ensemble(model, sigma, *, trials=200, periods=5000, dt=1e-4, steps_per_period=0, scheme="euler-maruyama",
+                 seed=1, threads=0, start="high", capture_radius=0.0, divergence_bound=10.0, first_trial=0,
+                 tail_start=-1.0, progress=None):
     """Monte Carlo escape trials of the noisy model from one attractor to the other, as escape_mc.
 
     A whole number of steps per forcing period (dt_eff = T / round(T / dt)) of `scheme` (see
@@ -21,7 +21,7 @@ def run_ensemble(model, sigma, *, trials=200, periods=5000, dt=1e-4, scheme="eul
     |x| = divergence_bound, and is censored at the horizon `periods`.
 
     Parameters: model (any escapade model), sigma (noise intensity); keywords: trials, periods
-    (horizon in forcing periods), dt, scheme, seed, threads (0: all), start ('high' or 'low'),
+    (horizon in forcing periods), dt, steps_per_period (> 0: instead of dt), scheme, seed, threads (0: all), start ('high' or 'low'),
     capture_radius, divergence_bound, first_trial (the first trial's index), tail_start (period the
     escape rate's exponential tail starts at; -1: three relaxation times of the start attractor),
     progress (None: a bar in a notebook or when stderr is a terminal; True/False; or a callable
@@ -37,7 +37,7 @@ def run_ensemble(model, sigma, *, trials=200, periods=5000, dt=1e-4, scheme="eul
     with progress_callback(progress, f"sigma={sigma:g}", "trial-period") as cb:
         try:
             return EnsembleResult(_core.run_ensemble(
-                model, sigma, trials=trials, periods=periods, dt=dt, scheme=scheme, seed=seed, threads=threads,
+                model, sigma, trials=trials, periods=periods, dt=dt, steps_per_period=steps_per_period, scheme=scheme, seed=seed, threads=threads,
                 start=start, capture_radius=capture_radius, divergence_bound=divergence_bound, first_trial=first_trial,
                 tail_start=tail_start, progress=cb))
         except KeyboardInterrupt as e:
@@ -46,13 +46,14 @@ def run_ensemble(model, sigma, *, trials=200, periods=5000, dt=1e-4, scheme="eul
             raise
 
 
-def replay_trial(model, sigma, trial, *, periods=5000, dt=1e-4, scheme="euler-maruyama", seed=1, start="high",
-                 capture_radius=0.0, divergence_bound=10.0):
+def replay_trial(model, sigma, trial, *, periods=5000, dt=1e-4, steps_per_period=0, scheme="euler-maruyama", seed=1,
+                 start="high", capture_radius=0.0, divergence_bound=10.0):
     """Trial `trial` of run_ensemble(model, sigma, ..., seed) alone, bit for bit, with its section
     point after every period: a ReplayResult with outcome ('escaped', 'censored', 'diverged'),
     periods (the escape or last period), section_points (periods x state dimension) and
     state_names."""
-    return ReplayResult(_core.replay_trial(model, sigma, trial, periods=periods, dt=dt, scheme=scheme, seed=seed,
+    return ReplayResult(_core.replay_trial(model, sigma, trial, periods=periods, dt=dt,
+                                           steps_per_period=steps_per_period, scheme=scheme, seed=seed,
                                            start=start, capture_radius=capture_radius,
                                            divergence_bound=divergence_bound))
 

@@ -86,6 +86,18 @@ void add_model_options(CLI::App& app, S& model) {
   }
 }
 
+// "kind: eta = 0.009, alpha = 1, ..." for the first line of a command's report.
+template <class S>
+std::string describe(const S& model) {
+  std::string out = std::string(S::kind) + ":";
+  for (std::size_t i = 0; i < S::parameters.size(); ++i) {
+    char value[64];
+    std::snprintf(value, sizeof value, "%s %s = %g", i ? "," : "", S::parameters[i].name, model.*S::parameters[i].member);
+    out += value;
+  }
+  return out;
+}
+
 // --frequency-hz and --fn: when given, Omega = f / f_n (after parsing, see apply_frequency).
 struct Frequency {
   double hz = 0.0;

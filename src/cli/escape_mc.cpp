@@ -60,6 +60,7 @@ int run(int argc, char** argv) {
   app.add_option("--first-trial", settings.first_trial, "index of the first trial (to split a study over machines)");
   app.add_option("--periods", settings.periods, "horizon in forcing periods");
   app.add_option("--dt", settings.dt, "time step (rounded to a whole number of steps per period)");
+  app.add_option("--steps-per-period", settings.steps_per_period, "steps per forcing period (instead of --dt; 0: from --dt)");
   app.add_option("--seed", settings.seed, "seed of the counter-based noise");
   app.add_option("--threads", settings.threads, "OpenMP threads (0: all)");
   std::map<std::string, StartAttractor> starts{{"high", StartAttractor::high}, {"low", StartAttractor::low}};

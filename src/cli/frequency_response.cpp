@@ -63,8 +63,8 @@ int run(int argc, char** argv) {
   json.stream() << summary.dump(2) << "\n";
   csv.commit();
   json.commit();
-  std::printf("frequency_response %s: %s, eta = %g, alpha = %g, beta = %g, F = %g, %s in [%g, %g]\n", version, S::kind,
-              model.eta, model.alpha, model.beta, model.F, s.parameter.c_str(), s.lower, s.upper);
+  std::printf("frequency_response %s: %s; %s in [%g, %g]\n", version, cli::describe(model).c_str(), s.parameter.c_str(),
+              s.lower, s.upper);
   std::printf("%zu points, %d period-map evaluations, %.3f s\n", r.points.size(), r.period_map_evaluations, seconds);
   const bool omega = s.parameter == "Omega";
   for (const SpecialPoint<S>& f : r.folds) {

@@ -93,8 +93,7 @@ int run(int argc, char** argv) {
   const BarrierFit fit = mc_summaries.empty() ? BarrierFit{} : fit_barrier(mc_sigma, mc_rates);
   AtomicFile json(out + ".json");
   nlohmann::json summary = {{"version", version}, {"model", to_json(model)}, {"settings", to_json(s)}};
-  std::printf("quasipotential %s: %s, eta = %g, alpha = %g, beta = %g, F = %g, Omega = %g\n", version, S::kind, model.eta,
-              model.alpha, model.beta, model.F, model.Omega);
+  std::printf("quasipotential %s: %s\n", version, cli::describe(model).c_str());
   std::vector<std::unique_ptr<AtomicFile>> paths;
   std::vector<Direction> directions;
   if (direction != "low_to_high") directions.push_back(Direction::high_to_low);

@@ -163,6 +163,7 @@ double doubling_indicator(const M& m) {
 // is "high", the other "low" and the middle "saddle".
 template <class S>
 void name_branches(FrequencyResponse<S>& r, const std::vector<std::size_t>& fold_index) {
+  const bool omega = r.settings.parameter == "Omega";  // jump-up and jump-down are frequencies
   const std::size_t segments = fold_index.size() + 1;
   auto segment_of = [&](std::size_t i) {
     return std::size_t(std::upper_bound(fold_index.begin(), fold_index.end(), i) - fold_index.begin());
@@ -173,8 +174,10 @@ void name_branches(FrequencyResponse<S>& r, const std::vector<std::size_t>& fold
   } else if (segments == 3) {
     const bool first_high = r.points.front().orbit.amplitude > r.points.back().orbit.amplitude;
     names = {first_high ? "high" : "low", "saddle", first_high ? "low" : "high"};
-    r.folds[0].name = first_high ? "jump-down" : "jump-up";
-    r.folds[1].name = first_high ? "jump-up" : "jump-down";
+    if (omega) {
+      r.folds[0].name = first_high ? "jump-down" : "jump-up";
+      r.folds[1].name = first_high ? "jump-up" : "jump-down";
+    }
   } else {
     for (std::size_t s = 0; s < segments; ++s) names[s] = "segment-" + std::to_string(s);
   }
@@ -283,7 +286,13 @@ std::vector<PeriodicOrbit<S>> continued_orbits(const S& model, const ShootingOpt
   s.upper = range[1];
   s.steps_per_period = 256;  // the curve only guides; shooting at Omega gives the accuracy
   s.tolerance = 1e-9;
-  return orbits_at(continue_frequency_response(model, s), model.Omega, options);
+  std::vector<PeriodicOrbit<S>> orbits = orbits_at(continue_frequency_response(model, s), model.Omega, options);
+  // The one curve through the lowest orbit at the range's start can miss a branch that is not
+  // connected to it (an isola, or one cut off by the range): the orbits shooting finds from the
+  // model's guesses join them.
+  for (const PeriodicOrbit<S>& o : find_period_one_orbits(model, options)) add_distinct(orbits, o);
+  sort_by_amplitude(orbits);
+  return orbits;
 }
 
 #define ESCAPADE_INSTANTIATE(M)                                                                                  \

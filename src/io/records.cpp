@@ -173,6 +173,7 @@ nlohmann::json run_settings(const EscapeProblem<S>& p, const EnsembleSettings& s
           {"sigma", s.sigma},
           {"scheme", s.scheme},
           {"dt_requested", s.dt},
+          {"steps_per_period_requested", s.steps_per_period},
           {"dt_eff", grid.dt},
           {"steps_per_period", grid.steps_per_period},
           {"periods", s.periods},

@@ -24,8 +24,15 @@ void validate(const EnsembleSettings& s, const S& model) {
     throw std::invalid_argument("trial indices must fit in 32 bits");
   if (s.threads < 0 || s.threads > max_threads)
     throw std::invalid_argument("threads must be in 0 .. " + std::to_string(max_threads) + " (0: all)");
+  if (s.steps_per_period < 0 || s.steps_per_period > (std::int64_t(1) << 31))
+    throw std::invalid_argument("steps per period must be in 1 .. 2^31 (0: from dt)");
   check_scheme(s.scheme);
-  StepGrid::for_model(model, s.dt);  // throws on dt outside (0, T]
+  const StepGrid grid = step_grid(s, model);  // throws on dt outside (0, T]
+  // The scheme itself: a splitting refuses a system without the structure it needs.
+  for_each_scheme([&](auto tag) {
+    using Tag = decltype(tag);
+    if (s.scheme == Tag::name) typename Tag::template type<S>(model, grid.dt, s.sigma);
+  });
 }
 
 namespace {
@@ -50,7 +57,7 @@ template <class S>
 EnsembleRun run_ensemble(const EscapeProblem<S>& problem, const EnsembleSettings& s, Progress* progress) {
   validate(s, problem.model);
   EnsembleRun run;
-  run.grid = StepGrid::for_model(problem.model, s.dt);
+  run.grid = step_grid(s, problem.model);
   run.trials.resize(s.trials);
   for (std::uint32_t i = 0; i < s.trials; ++i) run.trials[i] = TrialResult{s.first_trial + i, Outcome::censored, 0, {}};
   if (progress) progress->total = std::int64_t(s.trials) * s.periods;
@@ -96,7 +103,7 @@ template <class S>
 TrialReplay<S> replay_trial(const EscapeProblem<S>& problem, const EnsembleSettings& s, std::uint32_t trial) {
   validate(s, problem.model);
   TrialReplay<S> replay;
-  with_stepper(problem.model, StepGrid::for_model(problem.model, s.dt), s, [&](const auto& stepper) {
+  with_stepper(problem.model, step_grid(s, problem.model), s, [&](const auto& stepper) {
     using Stepper = std::decay_t<decltype(stepper)>;
     bool taken = false;
     auto only_this = [&](std::uint32_t& t) {

@@ -1,7 +1,10 @@
 // The analytic frequency-response approximations: Nayfeh's first-order curve (the paper's
 // NDAnalyticalSpectrum / eq:Omega) and single-term harmonic balance, against their defining
-// equations, the cubic solver in attractors.hpp, each other in the weakly nonlinear limit, and
+// equations, the model's own harmonic-balance cubic solver (DuffingTerms::harmonic_balance_amplitudes), each other in the weakly nonlinear limit, and
 // the paper's argument that F0 = eta puts the apex at A = 1.
+// duffing.hpp first: duffing_analytic.hpp alone does not compile (it includes duffing.hpp, whose
+// response_range needs the analytic folds declared below that include).
+#include "escapade/models/duffing.hpp"
 #include "escapade/models/duffing_analytic.hpp"
 #include "escapade/core/orbit/attractors.hpp"
 
@@ -32,11 +35,11 @@ Duffing at(Duffing m, double Omega) {
   return m;
 }
 
-std::size_t hb_root_count(const Duffing& m, double Omega) { return harmonic_balance_amplitudes(at(m, Omega)).size(); }
+std::size_t hb_root_count(const Duffing& m, double Omega) { return at(m, Omega).harmonic_balance_amplitudes().size(); }
 
 // The paper's corrected parameters scaled by lambda: eta, beta and F all * lambda keep
 // |beta| F^2 / eta^3 (and so the fold structure and A ~ F/eta) while beta A^2 ~ lambda -> 0.
-Duffing weak(double lambda) { return Duffing{0.009 * lambda, 1.0, -0.48 * lambda, 0.007 * lambda, 1.0}; }
+Duffing weak(double lambda) { return Duffing{{0.009 * lambda, 1.0, -0.48 * lambda, 0.007 * lambda, 1.0}}; }
 
 // The folds of harmonic balance on the resonance curve (amplitude up to its apex), leaving out the
 // softening cubic's fold of the large-amplitude branch near the barrier.
@@ -137,7 +140,7 @@ TEST_CASE("Nayfeh folds are extrema of Omega(A); two for the paper's identified 
 
 TEST_CASE("Nayfeh for alpha != 1 is the textbook curve with natural frequency sqrt(alpha)", "[analytic]") {
   // eta^2/4 + (Omega - w0 - 3 beta A^2 / (8 w0))^2 = F^2 / (4 w0^2 A^2), w0 = sqrt(alpha).
-  const Duffing m{0.02, 4.0, -0.6, 0.03, 0.0};
+  const Duffing m{{0.02, 4.0, -0.6, 0.03, 0.0}};
   const double w0 = 2.0;
   const AnalyticCurve curve = nayfeh_curve(m, 300);
   for (std::size_t i = 0; i < curve.amplitude.size(); ++i) {
@@ -146,12 +149,12 @@ TEST_CASE("Nayfeh for alpha != 1 is the textbook curve with natural frequency sq
     CHECK(std::fabs(m.eta * m.eta / 4 + det * det - rhs) < 1e-12 * rhs);
   }
   CHECK(nayfeh_folds(m).omega.size() == 2);
-  CHECK_THROWS_AS(nayfeh_folds(Duffing{0.01, -1.0, 1.0, 0.01, 1.0}), std::invalid_argument);
+  CHECK_THROWS_AS(nayfeh_folds(Duffing{{0.01, -1.0, 1.0, 0.01, 1.0}}), std::invalid_argument);
 }
 
 TEST_CASE("Harmonic-balance curve satisfies the HB equation and matches the cubic's roots", "[analytic]") {
-  for (const Duffing& m : {Duffing{0.009, 1.0, -0.48, 0.007, 0.9}, Duffing{0.009, 1.0, 0.48, 0.007, 0.9},
-                           Duffing{0.02, 2.0, -0.3, 0.01, 0.9}, weak(0.1)}) {
+  for (const Duffing& m : {Duffing{{0.009, 1.0, -0.48, 0.007, 0.9}}, Duffing{{0.009, 1.0, 0.48, 0.007, 0.9}},
+                           Duffing{{0.02, 2.0, -0.3, 0.01, 0.9}}, weak(0.1)}) {
     const int points = 1000;
     const AnalyticCurve curve = harmonic_balance_curve(m, points);
     REQUIRE(curve.amplitude.size() == std::size_t(2 * points - 1));
@@ -163,25 +166,25 @@ TEST_CASE("Harmonic-balance curve satisfies the HB equation and matches the cubi
     }
     // Every sampled point is one of the cubic's roots at its own Omega.
     for (std::size_t i = 0; i < curve.amplitude.size(); i += 23) {
-      const auto amplitudes = harmonic_balance_amplitudes(at(m, curve.omega[i]));
+      const auto amplitudes = at(m, curve.omega[i]).harmonic_balance_amplitudes();
       double nearest = INFINITY;
       for (double A : amplitudes) nearest = std::min(nearest, std::fabs(A - curve.amplitude[i]));
       CHECK(nearest < 1e-9);
     }
   }
   // beta = 0: the linear oscillator's exact amplitude F / sqrt((1 - Omega^2)^2 + (eta Omega)^2).
-  const Duffing linear{0.009, 1.0, 0.0, 0.007, 0.0};
+  const Duffing linear{{0.009, 1.0, 0.0, 0.007, 0.0}};
   const AnalyticCurve curve = harmonic_balance_curve(linear, 200);
   for (std::size_t i = 0; i < curve.amplitude.size(); ++i) {
     const double W = curve.omega[i], k = 1 - W * W, d = linear.eta * W;
     CHECK(curve.amplitude[i] == Approx(linear.F / std::sqrt(k * k + d * d)).epsilon(1e-12));
   }
   // Softening with forcing too strong for the curve to close.
-  CHECK_THROWS_AS(harmonic_balance_curve(Duffing{0.009, 1.0, -0.48, 0.2, 0.9}), std::invalid_argument);
+  CHECK_THROWS_AS(harmonic_balance_curve(Duffing{{0.009, 1.0, -0.48, 0.2, 0.9}}), std::invalid_argument);
 }
 
 TEST_CASE("Harmonic-balance folds: the cubic goes from one to three roots across each", "[analytic]") {
-  for (const Duffing& m : {Duffing{0.009, 1.0, -0.48, 0.007, 0.9}, Duffing{0.009, 1.0, 0.48, 0.007, 0.9}}) {
+  for (const Duffing& m : {Duffing{{0.009, 1.0, -0.48, 0.007, 0.9}}, Duffing{{0.009, 1.0, 0.48, 0.007, 0.9}}}) {
     const AnalyticFolds folds = harmonic_balance_folds(m);
     REQUIRE_FALSE(folds.omega.empty());
     for (std::size_t i = 0; i < folds.omega.size(); ++i) {
@@ -212,7 +215,7 @@ TEST_CASE("Harmonic-balance folds: the cubic goes from one to three roots across
   REQUIRE(turns.size() == 2);
   for (int i = 0; i < 2; ++i) CHECK(std::fabs(turns[i] - resonance.omega[i]) < 1e-6);
   // A linear oscillator has no folds.
-  CHECK(harmonic_balance_folds(Duffing{0.009, 1.0, 0.0, 0.007, 0.9}).omega.empty());
+  CHECK(harmonic_balance_folds(Duffing{{0.009, 1.0, 0.0, 0.007, 0.9}}).omega.empty());
 }
 
 TEST_CASE("Weak nonlinearity: harmonic-balance and Nayfeh folds converge", "[analytic]") {

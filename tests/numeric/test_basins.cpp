@@ -19,11 +19,15 @@
 
 using namespace escapade;
 
+using State = Duffing::State;
+using Orbit = PeriodicOrbit<Duffing>;
+using Basins = BasinResult<Duffing>;
+
 namespace {
 
-std::vector<PeriodicOrbit> stable_orbits(const Duffing& m) {
-  std::vector<PeriodicOrbit> stable;
-  for (const PeriodicOrbit& o : find_period_one_orbits(m))
+std::vector<Orbit> stable_orbits(const Duffing& m) {
+  std::vector<Orbit> stable;
+  for (const Orbit& o : find_period_one_orbits(m))
     if (o.stability == Stability::stable) stable.push_back(o);
   return stable;
 }
@@ -38,13 +42,13 @@ BasinSettings grid101(double phase = 0.0, int threads = 0) {
 
 // The paper's model at Omega = 0.9 on a 101 x 101 grid of the default (symmetric) box at
 // phase 0, computed once for the cases that share it.
-const BasinResult& basins_0_9() {
-  static const BasinResult r = compute_basins(Duffing{}, stable_orbits(Duffing{}), grid101());
+const Basins& basins_0_9() {
+  static const Basins r = compute_basins(Duffing{}, stable_orbits(Duffing{}), grid101());
   return r;
 }
 
 // True when a grid point has a differently labelled neighbour (of its 8) in `r`.
-bool on_boundary(const BasinResult& r, int i, int j) {
+bool on_boundary(const Basins& r, int i, int j) {
   for (int di = -1; di <= 1; ++di)
     for (int dj = -1; dj <= 1; ++dj) {
       const int a = i + di, b = j + dj;
@@ -57,9 +61,9 @@ bool on_boundary(const BasinResult& r, int i, int j) {
 
 TEST_CASE("Basin labels agree with an error-controlled CVODES integration of the same points", "[basins]") {
   const Duffing m;
-  const BasinResult& r = basins_0_9();
+  const Basins& r = basins_0_9();
   const std::size_t n = r.labels.size();
-  const double T = m.period();
+  const double T = period(m);
   // 200 grid points drawn by Philox words (fixed seed; duplicates are harmless).
   std::vector<std::size_t> sample;
   for (std::uint64_t c = 0; c < 200; ++c) sample.push_back(philox_block(20240611, 0, Stream::resampling, c)[0] % n);
@@ -114,8 +118,8 @@ TEST_CASE("Basins respect the symmetry (x, v, t) -> (-x, -v, t + T/2)", "[basins
   // the mirror of its own phase-0 point or of another's, and on a box symmetric about 0 (whose
   // axes are exact mirrors) the phase-pi labels are the mirrored phase-0 labels relabelled.
   const Duffing m;
-  const BasinResult& b0 = basins_0_9();
-  const BasinResult bpi = compute_basins(m, stable_orbits(m), grid101(pi));
+  const Basins& b0 = basins_0_9();
+  const Basins bpi = compute_basins(m, stable_orbits(m), grid101(pi));
   REQUIRE(b0.attractors.size() == bpi.attractors.size());
   const int na = int(b0.attractors.size()), nx = b0.settings.nx, nv = b0.settings.nv;
   for (int j = 0; j < nx; ++j) REQUIRE(b0.x[std::size_t(nx - 1 - j)] == -b0.x[std::size_t(j)]);
@@ -152,7 +156,7 @@ TEST_CASE("Basins respect the symmetry (x, v, t) -> (-x, -v, t + T/2)", "[basins
 }
 
 TEST_CASE("At Omega = 0.9 the high basin is smaller than the low one, and diverged points exist", "[basins]") {
-  const BasinResult& r = basins_0_9();
+  const Basins& r = basins_0_9();
   REQUIRE(r.attractors.size() == 2);
   const auto stable = stable_orbits(Duffing{});
   REQUIRE(stable.size() == 2);
@@ -160,7 +164,7 @@ TEST_CASE("At Omega = 0.9 the high basin is smaller than the low one, and diverg
   CHECK(r.attractors[0].name == "low");
   CHECK(r.attractors[1].name == "high");
   CHECK(stable[1].amplitude > stable[0].amplitude);
-  for (const BasinAttractor& a : r.attractors) CHECK(a.capture_check.safe);
+  for (const BasinAttractor<Duffing>& a : r.attractors) CHECK(a.capture_check.safe);
   const double low = r.fractions[0], high = r.fractions[1], diverged = r.fractions[2];
   CHECK(high > 0.01);
   CHECK(high < low);
@@ -179,7 +183,7 @@ TEST_CASE("At Omega = 0.9 the high basin is smaller than the low one, and diverg
   // The high basin grows with the forcing frequency (the paper's Fig. of 17.5 ... 19 Hz).
   Duffing faster;
   faster.Omega = 0.95;
-  const BasinResult r95 = compute_basins(faster, stable_orbits(faster), grid101());
+  const Basins r95 = compute_basins(faster, stable_orbits(faster), grid101());
   REQUIRE(r95.attractors.size() == 2);
   CHECK(r95.fractions[1] > high);
 }
@@ -187,25 +191,25 @@ TEST_CASE("At Omega = 0.9 the high basin is smaller than the low one, and diverg
 TEST_CASE("The thread count does not change the labels", "[basins]") {
   const Duffing m;
   const auto stable = stable_orbits(m);
-  const BasinResult& any = basins_0_9();  // all threads
+  const Basins& any = basins_0_9();  // all threads
   for (int threads : {1, 3}) {
-    const BasinResult r = compute_basins(m, stable, grid101(0.0, threads));
+    const Basins r = compute_basins(m, stable, grid101(0.0, threads));
     CHECK(r.labels == any.labels);
   }
   // Also at a phase off the section of the orbits' phase-0 points.
-  const BasinResult one = compute_basins(m, stable, grid101(2.0, 1)), two = compute_basins(m, stable, grid101(2.0, 2));
+  const Basins one = compute_basins(m, stable, grid101(2.0, 1)), two = compute_basins(m, stable, grid101(2.0, 2));
   CHECK(one.labels == two.labels);
 }
 
 TEST_CASE("The lane capture check reproduces the detector's check_capture", "[basins]") {
   const Duffing m;
   const auto stable = stable_orbits(m);
-  const PeriodicOrbit& high = stable[1];
+  const Orbit& high = stable[1];
   for (double phase : {0.0, 2.0}) {
     const double t0 = phase / m.Omega;
     const State centre = orbit_point_at(m, high.y0, t0);
     for (double radius : {0.05, 0.3}) {  // safe, and reaching across the saddle to the low basin
-      const CaptureBall ball{centre, radius};
+      const CaptureBall<Duffing> ball{centre, radius};
       const CaptureCheck lanes = check_capture_lanes(m, ball, phase, 40, 1e-3, 256);
       const CaptureCheck reference = check_capture(m, ball, 40, 1e-3, 256, t0);
       INFO("phase " << phase << ", radius " << radius);
@@ -214,7 +218,7 @@ TEST_CASE("The lane capture check reproduces the detector's check_capture", "[ba
     }
   }
   // t0 = 0 keeps check_capture as it was: the phase-0 flow.
-  const CaptureBall ball{high.y0, 0.05};
+  const CaptureBall<Duffing> ball{high.y0, 0.05};
   const CaptureCheck plain = check_capture(m, ball, 20), at_zero = check_capture(m, ball, 20, 1e-3, 256, 0.0);
   CHECK(plain.worst_distance == at_zero.worst_distance);
 }
@@ -232,7 +236,7 @@ TEST_CASE("compute_basins rejects bad settings and orbit lists", "[basins]") {
   s.max_periods = 0;
   CHECK_THROWS_AS(compute_basins(m, stable, s), std::invalid_argument);
   CHECK_THROWS_AS(compute_basins(m, {}, grid101()), std::invalid_argument);
-  std::vector<PeriodicOrbit> with_saddle = find_period_one_orbits(m);  // low, saddle, high
+  std::vector<Orbit> with_saddle = find_period_one_orbits(m);  // low, saddle, high
   CHECK_THROWS_AS(compute_basins(m, with_saddle, grid101()), std::invalid_argument);
 }
 
@@ -310,7 +314,7 @@ TEST_CASE("npy: the header parses back and the payload has the array's length", 
     }
   }
   SECTION("a basin's labels") {
-    const BasinResult& r = basins_0_9();
+    const Basins& r = basins_0_9();
     std::ostringstream out;
     write_npy(out, r.labels, {std::size_t(r.settings.nv), std::size_t(r.settings.nx)});
     const ParsedNpy p = parse_npy(out.str());

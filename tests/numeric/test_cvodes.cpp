@@ -12,9 +12,12 @@
 
 using namespace escapade;
 
+using State = Vector2;
+using Orbit = PeriodicOrbit<Duffing>;
+
 namespace {
 
-Duffing paper_model(double Omega) { return Duffing{0.009, 1.0, -0.48, 0.007, Omega}; }
+Duffing paper_model(double Omega) { return Duffing{{0.009, 1.0, -0.48, 0.007, Omega}}; }
 
 // One order for both shooters' multipliers: modulus descending, a complex pair (equal moduli to
 // rounding) with the positive imaginary part first.
@@ -30,10 +33,10 @@ double multiplier_difference(const Eigen::Vector2cd& a, const Eigen::Vector2cd& 
   return std::max(std::abs(d[0]), std::abs(d[1]));
 }
 
-void check_same_orbit(const Duffing& m, const PeriodicOrbit& rk4, const PeriodicOrbit& cv) {
+void check_same_orbit(const Duffing& m, const Orbit& rk4, const Orbit& cv) {
   CHECK((cv.y0 - rk4.y0).norm() < 1e-9);
   CHECK(multiplier_difference(cv.multipliers, rk4.multipliers) < 1e-8);
-  CHECK(std::fabs(cv.monodromy.determinant() - std::exp(-m.eta * m.period())) < 1e-10);
+  CHECK(std::fabs(cv.monodromy.determinant() - std::exp(-m.eta * period(m))) < 1e-10);
   CHECK(cv.stability == rk4.stability);
   CHECK(cv.residual < 1e-10);
 }
@@ -45,7 +48,7 @@ TEST_CASE("shoot_cvodes finds every RK4 period-1 orbit again, with the same mult
     const Duffing m = paper_model(Omega);
     const auto orbits = find_period_one_orbits(m);
     REQUIRE_FALSE(orbits.empty());
-    for (const PeriodicOrbit& rk4 : orbits) {
+    for (const Orbit& rk4 : orbits) {
       INFO("Omega " << Omega << ", RK4 orbit at (" << rk4.y0.transpose() << "), " << to_string(rk4.stability));
       const auto from_point = shoot_cvodes(m, rk4.y0);
       REQUIRE(from_point);
@@ -61,14 +64,14 @@ TEST_CASE("shoot_cvodes finds every RK4 period-1 orbit again, with the same mult
 
 TEST_CASE("shoot_cvodes finds the linear forced oscillator's exact orbit", "[orbit][cvodes]") {
   for (double Omega : {0.5, 0.9, 0.99, 1.3}) {
-    const Duffing linear{0.009, 1.0, 0.0, 0.007, Omega};
+    const Duffing linear{{0.009, 1.0, 0.0, 0.007, Omega}};
     const double k = 1 - Omega * Omega, d = linear.eta * Omega, D = k * k + d * d;
     const State exact(linear.F * k / D, linear.F * d / D * Omega);
     const auto orbit = shoot_cvodes(linear, State(0.0, 0.0));
     REQUIRE(orbit);
     CHECK((orbit->y0 - exact).norm() < 1e-10 * std::max(1.0, exact.norm()));
     // Both multipliers of the damped linear oscillator have modulus exp(-eta T / 2).
-    const double modulus = std::exp(-0.5 * linear.eta * linear.period());
+    const double modulus = std::exp(-0.5 * linear.eta * period(linear));
     CHECK(std::abs(orbit->multipliers[0]) == Approx(modulus).epsilon(1e-9));
     CHECK(std::abs(orbit->multipliers[1]) == Approx(modulus).epsilon(1e-9));
     CHECK(orbit->stability == Stability::stable);
@@ -111,14 +114,14 @@ TEST_CASE("cvodes_flow over three periods equals the three-period map, and runs 
   const Duffing m = paper_model(0.9);
   for (double t0 : {0.0, 0.7}) {
     const State y0(0.3, -0.1);
-    const double t1 = t0 + 3 * m.period();
+    const double t1 = t0 + 3 * period(m);
     const State forward = cvodes_flow(m, y0, t0, t1);
     CHECK((forward - cvodes_period_map(m, y0, m.Omega * t0, 3).y).norm() < 1e-10);
     CHECK((cvodes_flow(m, forward, t1, t0) - y0).norm() < 1e-10);
   }
   // The RK4 flow on a fine grid agrees to its own accuracy.
   const State y0(0.3, -0.1);
-  CHECK((cvodes_flow(m, y0, 0.0, 3 * m.period()) - flow(m, y0, 0.0, 3, 8192)).norm() < 1e-10);
+  CHECK((cvodes_flow(m, y0, 0.0, 3 * period(m)) - flow(m, y0, 0.0, 3, 8192)).norm() < 1e-10);
 }
 
 TEST_CASE("CVODES failures throw with the flag's name; runaway guesses do not shoot", "[orbit][cvodes]") {
@@ -131,6 +134,6 @@ TEST_CASE("CVODES failures throw with the flag's name; runaway guesses do not sh
   negative.rtol = -1.0;
   CHECK_THROWS_WITH(cvodes_flow(m, State(0.1, 0.0), 0.0, 1.0, negative), Catch::Contains("CV_ILL_INPUT"));
   // Beyond the barrier the softening oscillator blows up in finite time.
-  CHECK_THROWS_WITH(cvodes_flow(m, State(3.0, 0.0), 0.0, m.period()), Catch::Contains("CV_RHSFUNC_FAIL"));
+  CHECK_THROWS_WITH(cvodes_flow(m, State(3.0, 0.0), 0.0, period(m)), Catch::Contains("CV_RHSFUNC_FAIL"));
   CHECK_FALSE(shoot_cvodes(m, State(3.0, 0.0)));
 }

@@ -17,25 +17,27 @@ constexpr int lanes = escapade::noise_lanes;
 using escapade::Duffing;
 using escapade::EulerMaruyama;
 using escapade::StepGrid;
+// The explicit scheme on the step grid of the forcing period, advancing lanes in lockstep.
+using Stepper = escapade::LaneStepper<EulerMaruyama<Duffing>>;
 
 // Runs `blocks` lockstep blocks from (0, 0); after `burn_in` steps, samples v^2 every `every` steps
 // for `samples` samples. Returns the mean of v^2 and its standard error (samples independent).
 struct Moment {
   double mean, std_error;
 };
-Moment mean_v2(const EulerMaruyama<Duffing>& em, int blocks, std::int64_t burn_in, std::int64_t every, int samples,
+Moment mean_v2(const Stepper& em, int blocks, std::int64_t burn_in, std::int64_t every, int samples,
                std::uint64_t seed) {
   double sum = 0, sum2 = 0;
   long count = 0;
   for (int b = 0; b < blocks; ++b) {
     std::uint32_t trial[lanes];
     for (int l = 0; l < lanes; ++l) trial[l] = std::uint32_t(b * lanes + l);
-    escapade::LaneBlock<EulerMaruyama<Duffing>, lanes> block(em, seed);
-    for (int l = 0; l < lanes; ++l) block.start(l, trial[l], escapade::State(0.0, 0.0));
+    escapade::LaneBlock<Stepper, lanes> block(em, seed);
+    for (int l = 0; l < lanes; ++l) block.start(l, trial[l], Duffing::State(0.0, 0.0));
     block.advance(burn_in);
     for (int k = 0; k < samples; ++k) {
       block.advance(every);
-      for (double v : block.v) {
+      for (double v : block.X[1]) {  // component 1: the velocity of every lane
         sum += v * v;
         sum2 += v * v * v * v;
         ++count;
@@ -52,8 +54,8 @@ TEST_CASE("Euler-Maruyama on Ornstein-Uhlenbeck: stationary variance of the sche
   // dv = -theta v dt + sigma dW. The scheme's own stationary variance is sigma^2 / (2 theta - theta^2 dt),
   // 2.6% above the continuous sigma^2 / (2 theta) at dt = 0.05: the test tells the two apart.
   const double theta = 1.0, sigma = 1.0;
-  const Duffing ou{theta, 0.0, 0.0, 0.0, 2 * escapade::pi};  // period 1
-  const EulerMaruyama<Duffing> em(ou, StepGrid::for_model(ou, 0.05), sigma);
+  const Duffing ou{{theta, 0.0, 0.0, 0.0, 2 * escapade::pi}};  // period 1
+  const Stepper em(ou, StepGrid::for_model(ou, 0.05), sigma);
   const double dt = em.grid.dt;
   // Samples 20 steps (one correlation time) apart: the correlation of v^2 is exp(-2) = 0.14, so
   // the independent-sample standard error is inflated by at most sqrt(1.14/0.86) = 1.15.
@@ -73,8 +75,8 @@ TEST_CASE("Euler-Maruyama has weak order 1", "[sde]") {
   const double exact = sigma * sigma * (1 - std::exp(-2 * theta)) / (2 * theta);
   std::vector<double> error, predicted, se;
   for (double dt : {0.2, 0.1}) {
-    const Duffing ou{theta, 0.0, 0.0, 0.0, 2 * escapade::pi};
-    const EulerMaruyama<Duffing> em(ou, StepGrid::for_model(ou, dt), sigma);
+    const Duffing ou{{theta, 0.0, 0.0, 0.0, 2 * escapade::pi}};
+    const Stepper em(ou, StepGrid::for_model(ou, dt), sigma);
     const Moment m = mean_v2(em, 8192, 0, em.grid.steps_per_period, 1, 5);
     const double r = 1 - theta * em.grid.dt;
     const double scheme = sigma * sigma * em.grid.dt * (1 - std::pow(r, 2.0 * double(em.grid.steps_per_period))) / (1 - r * r);
@@ -91,8 +93,8 @@ TEST_CASE("Euler-Maruyama has weak order 1", "[sde]") {
 
 TEST_CASE("Linear damped oscillator with velocity noise: var v = sigma^2 / (2 eta)", "[sde]") {
   const double eta = 0.5, sigma = 0.3, dt = 1e-3;
-  const Duffing linear{eta, 1.0, 0.0, 0.0, 2 * escapade::pi};
-  const EulerMaruyama<Duffing> em(linear, StepGrid::for_model(linear, dt), sigma);
+  const Duffing linear{{eta, 1.0, 0.0, 0.0, 2 * escapade::pi}};
+  const Stepper em(linear, StepGrid::for_model(linear, dt), sigma);
   // The scheme's exact stationary covariance: P = A P A^T + Q for y' = A y + (0, sigma sqrt(dt) z).
   Eigen::Matrix2d A;
   A << 1, em.grid.dt, -em.grid.dt, 1 - eta * em.grid.dt;

@@ -1,6 +1,7 @@
 // The quasipotential against exact cases (the forced linear oscillator's field, the unforced
 // oscillator's barrier 2 eta DeltaV), the two independent methods against each other, the paper's
 // values at Omega = 0.9, and the model's symmetry (x, v, t) -> (-x, -v, t + T/2).
+#include "escapade/models/duffing.hpp"
 #include "escapade/quasipotential/quasipotential.hpp"
 
 #include <catch2/catch.hpp>
@@ -9,6 +10,8 @@
 #include <limits>
 
 using namespace escapade;
+
+using State = Vector2;
 
 namespace {
 
@@ -42,7 +45,7 @@ TEST_CASE("forced linear oscillator: the quasipotential eta [w^2 (x - x_p)^2 + (
   };
   SECTION("the periodic Lyapunov solution is diag(1 / (2 eta w^2), 1 / (2 eta)) at every phase") {
     for (double fraction : {0.0, 0.37, 0.81}) {
-      const OrbitFrame f = orbit_frame(system, xp.at(0.0), fraction * m.period());
+      const OrbitFrame f = orbit_frame(system, xp.at(0.0), fraction * period(m));
       CHECK((f.point - xp.at(f.t)).norm() < 1e-10);
       CHECK(f.sigma(0, 0) == Approx(1.0 / (2.0 * m.eta * m.alpha)).epsilon(1e-8));
       CHECK(f.sigma(1, 1) == Approx(1.0 / (2.0 * m.eta)).epsilon(1e-8));
@@ -52,7 +55,7 @@ TEST_CASE("forced linear oscillator: the quasipotential eta [w^2 (x - x_p)^2 + (
   SECTION("the action along characteristics equals the field where they stop") {
     // A 'basin' that the path leaves at a fixed time: the bisection then stops it there.
     for (const auto& launch : {std::pair<double, double>{0.3, 0.0}, {2.1, 1.7}, {4.4, 5.9}}) {
-      const double t0 = launch.second / (2.0 * pi) * m.period(), stop = t0 + 40.3 * m.period();
+      const double t0 = launch.second / (2.0 * pi) * period(m), stop = t0 + 40.3 * period(m);
       const StartBasin before_stop = [stop](double t, const State&) { return t < stop; };
       ActionPlotSettings s;
       s.steps_per_period = 512;  // RK4's phase error over 40 periods: 3e-6 at 128 steps, / 256 here
@@ -83,13 +86,13 @@ TEST_CASE("unforced oscillator: the barrier is 2 eta DeltaV = 9.375e-3", "[quasi
     const double energy = 0.25 / -m.beta;
     const StartBasin in_well = [m, saddle, energy](double, const State& y0) {
       State y = y0;
-      const double h = m.period() / 128;
+      const double h = period(m) / 128;
       for (int k = 0; k < 100000; ++k) {
         const double e = 0.5 * y[1] * y[1] + 0.5 * y[0] * y[0] + 0.25 * m.beta * std::pow(y[0], 4);
         if (e < 0.9 * energy && std::fabs(y[0]) < saddle) return true;
         if (std::fabs(y[0]) > 1.5 * saddle && y[0] * y[1] > 0.0) return false;
-        const State k1 = m.drift(0, y), k2 = m.drift(0, y + 0.5 * h * k1), k3 = m.drift(0, y + 0.5 * h * k2),
-                    k4 = m.drift(0, y + h * k3);
+        const State k1 = drift(m, 0.0, y), k2 = drift(m, 0.0, State(y + 0.5 * h * k1)),
+                    k3 = drift(m, 0.0, State(y + 0.5 * h * k2)), k4 = drift(m, 0.0, State(y + h * k3));
         y += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
       }
       return true;
@@ -102,8 +105,8 @@ TEST_CASE("unforced oscillator: the barrier is 2 eta DeltaV = 9.375e-3", "[quasi
 
 TEST_CASE("the paper's model at Omega = 0.9: both methods, both directions, the paper's values", "[quasipotential]") {
   const Duffing m;
-  const Quasipotential down = quasipotential(m, Direction::high_to_low);
-  const Quasipotential up = quasipotential(m, Direction::low_to_high);
+  const Quasipotential<Duffing> down = quasipotential(m, Direction::high_to_low);
+  const Quasipotential<Duffing> up = quasipotential(m, Direction::low_to_high);
   // The two methods share only the model.
   CHECK(relative(down.shooting.barrier, down.direct.barrier) < 1e-3);
   CHECK(relative(up.shooting.barrier, up.direct.barrier) < 1e-3);
@@ -140,7 +143,7 @@ TEST_CASE("the paper's model at Omega = 0.9: both methods, both directions, the 
 TEST_CASE("symmetry (x, v, t) -> (-x, -v, t + T/2): launch phases psi and psi + pi give the same action",
           "[quasipotential]") {
   const Duffing m;
-  const Quasipotential q = quasipotential(m, Direction::high_to_low, [] {
+  const Quasipotential<Duffing> q = quasipotential(m, Direction::high_to_low, [] {
     QuasipotentialSettings s;
     s.shooting = s.direct = false;
     return s;

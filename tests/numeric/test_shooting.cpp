@@ -1,6 +1,7 @@
 // Periodic orbits by shooting against the linear oscillator's exact orbit, Liouville's formula,
 // and the bistable structure the paper reports at Omega = 0.9.
 #include "escapade/core/orbit/attractors.hpp"
+#include "escapade/models/duffing.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -8,9 +9,12 @@
 
 using namespace escapade;
 
+using State = Duffing::State;
+using Orbit = PeriodicOrbit<Duffing>;
+
 TEST_CASE("Shooting finds the linear forced oscillator's exact periodic orbit", "[orbit]") {
   for (double Omega : {0.5, 0.9, 0.99, 1.3}) {
-    const Duffing linear{0.009, 1.0, 0.0, 0.007, Omega};
+    const Duffing linear{{0.009, 1.0, 0.0, 0.007, Omega}};
     // x_p = a cos(Omega t) + b sin(Omega t) with (1 - Omega^2) a + eta Omega b = F, -eta Omega a + (1 - Omega^2) b = 0.
     const double k = 1 - Omega * Omega, d = linear.eta * Omega, D = k * k + d * d;
     const State exact(linear.F * k / D, linear.F * d / D * Omega);
@@ -24,11 +28,11 @@ TEST_CASE("Shooting finds the linear forced oscillator's exact periodic orbit", 
 
 TEST_CASE("det of the monodromy matrix is exp(-eta T) (Liouville)", "[orbit]") {
   for (double Omega : {0.85, 0.9, 0.95}) {
-    const Duffing m{0.009, 1.0, -0.48, 0.007, Omega};
+    const Duffing m{{0.009, 1.0, -0.48, 0.007, Omega}};
     const auto orbits = find_period_one_orbits(m);
     REQUIRE_FALSE(orbits.empty());
-    for (const PeriodicOrbit& o : orbits) {
-      CHECK(std::fabs(o.monodromy.determinant() - std::exp(-m.eta * m.period())) < 1e-10);
+    for (const Orbit& o : orbits) {
+      CHECK(std::fabs(o.monodromy.determinant() - std::exp(-m.eta * period(m))) < 1e-10);
       CHECK(o.residual < 1e-11);
     }
   }
@@ -45,12 +49,12 @@ TEST_CASE("At Omega = 0.9: one stable high, one stable low and one saddle orbit"
   CHECK(std::abs(orbits[1].multipliers[0].imag()) < 1e-12);
   CHECK(orbits[1].multipliers[0].real() > 1.0);
   CHECK(std::abs(orbits[1].multipliers[1]) < 1.0);
-  const auto a = bistable_attractors(m);
+  const auto a = bistable_attractors(orbits);
   REQUIRE(a);
   CHECK(a->high.amplitude > a->saddle.amplitude);
   CHECK(a->saddle.amplitude > a->low.amplitude);
   // Each is a fixed point of the period map computed independently on a 4x finer grid.
-  for (const PeriodicOrbit* o : {&a->high, &a->low, &a->saddle}) {
+  for (const Orbit* o : {&a->high, &a->low, &a->saddle}) {
     const State end = flow(m, o->y0, 0.0, 1, 8192);
     CHECK((end - o->y0).norm() < 1e-9);
   }
@@ -58,7 +62,7 @@ TEST_CASE("At Omega = 0.9: one stable high, one stable low and one saddle orbit"
 
 TEST_CASE("Omega outside the bistable range has a single stable orbit", "[orbit]") {
   for (double Omega : {0.7, 1.1}) {
-    const Duffing m{0.009, 1.0, -0.48, 0.007, Omega};
-    CHECK_FALSE(bistable_attractors(m));
+    const Duffing m{{0.009, 1.0, -0.48, 0.007, Omega}};
+    CHECK_FALSE(bistable_attractors(find_period_one_orbits(m)));
   }
 }

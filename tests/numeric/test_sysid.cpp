@@ -1,6 +1,9 @@
 // System identification: the analytic step against the linear least-squares solution it must
 // reach and against known parameters, the numerical step against a model's own continued curve,
 // branch assignment, and every kind of malformed input.
+// duffing.hpp first: duffing_analytic.hpp alone does not compile (it includes duffing.hpp, whose
+// response_range needs the analytic folds declared below that include).
+#include "escapade/models/duffing.hpp"
 #include "escapade/models/duffing_analytic.hpp"
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/core/rng/normal_stream.hpp"
@@ -90,18 +93,18 @@ TEST_CASE("The numerical step recovers (beta, F, eta) from the model's own respo
   for (int i = 0; i <= 24; ++i) {
     Duffing at = truth;
     at.Omega = 0.76 + 0.011 * i;
-    std::vector<PeriodicOrbit> stable;
-    for (const PeriodicOrbit& o : continued_orbits(at))
+    std::vector<PeriodicOrbit<Duffing>> stable;
+    for (const PeriodicOrbit<Duffing>& o : continued_orbits(at))
       if (o.stability == Stability::stable) stable.push_back(o);
     // Two stable orbits: the larger is on the high branch. One: below the bistable range it is
     // the low branch, above it the high branch.
-    for (const PeriodicOrbit& o : stable) {
+    for (const PeriodicOrbit<Duffing>& o : stable) {
       d.omega.push_back(at.Omega);
       d.amplitude.push_back(o.amplitude);
       d.sign.push_back(stable.size() == 2 ? (&o == &stable.back() ? +1 : -1) : (at.Omega > 0.9 ? +1 : -1));
     }
   }
-  const FitResult f = fit_numerical(d, Duffing{0.0104, 1.0, -0.48, 0.0104, 0.9});
+  const FitResult f = fit_numerical(d, Duffing{{0.0104, 1.0, -0.48, 0.0104, 0.9}});
   INFO("beta " << f.values[0] << " F " << f.values[1] << " eta " << f.values[2] << " rms " << f.rms << " after "
                << f.evaluations << " continuations (" << f.stop_reason << ")");
   // The fit compares linear interpolation of a curve continued with steps <= 0.02 against exact

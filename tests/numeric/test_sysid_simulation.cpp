@@ -20,9 +20,9 @@ using namespace escapade;
 
 namespace {
 
-std::vector<double> stable_amplitudes(const std::vector<PeriodicOrbit>& orbits) {
+std::vector<double> stable_amplitudes(const std::vector<PeriodicOrbit<Duffing>>& orbits) {
   std::vector<double> a;
-  for (const PeriodicOrbit& o : orbits)
+  for (const PeriodicOrbit<Duffing>& o : orbits)
     if (o.stability == Stability::stable) a.push_back(o.amplitude);
   std::sort(a.begin(), a.end());
   return a;
@@ -36,9 +36,9 @@ TEST_CASE("Noise-free sweep: the continued orbits' amplitudes, the branch switch
   const std::vector<SweepSample> samples = simulate_sweep(model, settings);
   REQUIRE(samples.size() == std::size_t(2 * settings.frequencies));
 
-  const FrequencyResponse response = continue_frequency_response(model, {});
+  const FrequencyResponse<Duffing> response = continue_frequency_response(model, {});
   REQUIRE(response.folds.size() == 2);
-  const double f_up = response.folds[0].omega * settings.f_n, f_down = response.folds[1].omega * settings.f_n;
+  const double f_up = response.folds[0].value * settings.f_n, f_down = response.folds[1].value * settings.f_n;
   REQUIRE(response.folds[0].name == "jump-up");
   INFO("jump-down fold " << f_down << " Hz, jump-up fold " << f_up << " Hz");
   CHECK(f_down == Approx(16.65).margin(0.01));
@@ -55,7 +55,7 @@ TEST_CASE("Noise-free sweep: the continued orbits' amplitudes, the branch switch
     CHECK(s.f_hz == Approx(20.0 - 0.1 * k).margin(1e-12));
     CHECK(s.omega == Approx(s.f_hz / settings.f_n).epsilon(1e-15));
 
-    const std::vector<PeriodicOrbit> orbits = orbits_at(response, s.omega);
+    const std::vector<PeriodicOrbit<Duffing>> orbits = orbits_at(response, s.omega);
     const std::vector<double> stable = stable_amplitudes(orbits);
     const bool bistable = s.f_hz > f_down && s.f_hz < f_up;
     REQUIRE(stable.size() == (bistable ? 2u : 1u));
@@ -64,7 +64,7 @@ TEST_CASE("Noise-free sweep: the continued orbits' amplitudes, the branch switch
     // exp(-eta T / 2), so over the 500 periods at the frequency that follow its 100-period ramp
     // the deviation from the orbit shrinks by a factor below 1e-6 (5e-7 at 19.5 Hz, where it is
     // largest): 1e-3 is a loose tolerance; what remains is the sweep's RK4 grid (256 steps, ~1e-7).
-    for (const PeriodicOrbit& o : orbits)
+    for (const PeriodicOrbit<Duffing>& o : orbits)
       if (o.stability == Stability::stable)
         CHECK(std::pow(std::abs(o.multipliers[0]), settings.settle_periods - settings.ramp_periods) < 1e-6);
 

@@ -17,11 +17,14 @@ struct Kat {
 };
 
 std::vector<Kat> philox4x32_vectors() {
-  std::ifstream in(std::string(ESCAPADE_SHARED_DATA) + "/philox-kat-vectors.txt");
+  std::ifstream in(std::string(ESCAPADE_TEST_DATA) + "/philox-kat-vectors.txt");
   REQUIRE(in.good());
   std::vector<Kat> kats;
   std::string line;
   while (std::getline(in, line)) {
+    // '#' lines are comments (the file's provenance and its column layout).
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
     std::istringstream s(line);
     std::string name;
     if (!(s >> name) || name != "philox4x32") continue;

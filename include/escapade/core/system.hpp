@@ -6,7 +6,8 @@
 //
 // with q the `dof` displacements, q' their velocities (f_q = q' exactly) and w any auxiliary
 // states (a noise filter's), f periodic in t through the forcing phase theta = Omega t only, and
-// G constant. sigma is the run's noise intensity, not part of the model.
+// G constant with zero rows for the displacements (noise drives velocities and auxiliary states).
+// sigma is the run's noise intensity, not part of the model.
 //
 // Requirements on a system type S (s a const S, t and theta doubles, X an S::State):
 //
@@ -26,6 +27,8 @@
 // | s.diffusion()                     | Eigen::Matrix<double, dim, noise_dim>: G                            |
 // | s.orbit_guesses()                 | std::vector<S::State>: phase-0 points to shoot period-1 orbits from |
 // | s.response_range()                | std::array<double, 2>: an Omega range holding the response's folds  |
+// | s.linear_part() (optional)        | Eigen::Matrix<double, dim, dim>: a constant L with f = L X + N(t, X)|
+// |                                   | (the splitting schemes solve L exactly; N holds the rest)           |
 // | s.with_lanes(f) (optional)        | the lane fast path: calls f with the system the lockstep lanes step,|
 // |                                   | a copy of s whose rates are fixed for its parameters (no branch in  |
 // |                                   | the vectorised loop); without it the lanes step s itself            |

@@ -15,6 +15,7 @@ namespace escapade {
 struct EnsembleSettings {
   double sigma = 0.0045;
   double dt = 1e-4;               // requested; the run uses dt_eff = T / round(T / dt)
+  std::int64_t steps_per_period = 0;  // > 0: this many steps per period instead of dt
   std::string scheme = "euler-maruyama";
   std::int64_t periods = 5000;    // horizon
   std::uint32_t trials = 200;
@@ -33,9 +34,18 @@ struct EnsembleRun {
 inline constexpr int max_threads = 4096;
 
 // Throws std::invalid_argument on settings no run could use (sigma negative or not finite, no
-// trials, no periods, dt not in (0, T], an unknown scheme, threads outside 0 .. max_threads).
+// trials, no periods, dt not in (0, T], an unknown scheme or one the model cannot take, threads
+// outside 0 .. max_threads).
 template <class S>
 void validate(const EnsembleSettings& settings, const S& model);
+
+// The run's step grid: steps_per_period when given, else dt_eff = T / round(T / dt).
+template <class S>
+StepGrid step_grid(const EnsembleSettings& settings, const S& model) {
+  if (settings.steps_per_period > 0)
+    return StepGrid{settings.steps_per_period, period(model) / double(settings.steps_per_period)};
+  return StepGrid::for_model(model, settings.dt);
+}
 
 // `progress` counts trial-periods (total = trials x periods) and stops the run at the next
 // section crossing when cancelled (the trials still running are then censored where they are).

@@ -32,8 +32,8 @@ struct DuffingTerms {
   // step at half the cost (see DuffingLanes).
   template <bool Cubic>
   double force(double x, double v, double forcing_value) const {
-    if constexpr (Cubic) {
-      return forcing_value - eta * v - alpha * x - beta * x * x * x;
+    if constexpr (Cubic) {  // the lanes' hot path, its multiply-adds fused: f - eta v - alpha x - beta x^3
+      return __builtin_fma(-(beta * x * x), x, __builtin_fma(-alpha, x, __builtin_fma(-eta, v, forcing_value)));
     } else {
       return forcing_value - (eta + delta * x * x) * v - alpha * x - beta * x * x * x - gamma * x * x * x * x * x;
     }
@@ -180,37 +180,6 @@ constexpr std::array<Parameter<S>, 7> duffing_parameters() {
   }};
 }
 
-// The paper's model with white noise: state (x, v), dv gets sigma dW.
-struct Duffing : DuffingTerms {
-  static constexpr const char* kind = "duffing";
-  static constexpr const char* equation =
-      "x'' + (eta + delta x^2) x' + alpha x + beta x^3 + gamma x^5 = F cos(Omega t) + sigma xi(t)";
-  static constexpr int dof = 1, dim = 2, noise_dim = 1, forcing_dim = 1;
-  using State = Eigen::Matrix<double, dim, 1>;
-  static constexpr std::array<const char*, dim> state_names{{"x", "v"}};
-  static constexpr auto parameters = duffing_parameters<Duffing>();
-
-  void forcing(double theta, double* out) const { out[0] = F * std::cos(theta); }
-  template <bool Cubic, class Y, class DY>
-  void rates_of(const double* forcing_value, const Y& y, DY& dy) const {
-    dy[0] = y[1];
-    dy[1] = force<Cubic>(y[0], y[1], forcing_value[0]);
-  }
-  template <class Y, class DY>
-  void rates(const double* forcing_value, const Y& y, DY& dy) const {
-    cubic() ? rates_of<true>(forcing_value, y, dy) : rates_of<false>(forcing_value, y, dy);
-  }
-  template <class Fn>
-  void with_lanes(Fn&& f) const;
-  Eigen::Matrix2d jacobian(double /*t*/, const State& y) const {
-    Eigen::Matrix2d j;
-    j << 0.0, 1.0, stiffness(y[0], y[1]), damping(y[0]);
-    return j;
-  }
-  Eigen::Matrix<double, 2, 1> diffusion() const { return {0.0, 1.0}; }
-  std::vector<State> orbit_guesses() const { return duffing_guesses(); }
-};
-
 // The lane fast path of a model of the family: the model with its force law fixed at compile
 // time to the cubic one or the full one, so that the lockstep lanes vectorise without a branch.
 template <class Model, bool Cubic>
@@ -231,32 +200,58 @@ void duffing_lanes(const Model& m, Fn&& f) {
   }
 }
 
-template <class Fn>
-inline void Duffing::with_lanes(Fn&& f) const {
-  duffing_lanes(*this, f);
-}
-
-}  // namespace escapade
-
-// response_range needs the harmonic-balance folds, which need the struct above.
-#include "escapade/models/duffing_analytic.hpp"
-
-namespace escapade {
-
-inline std::array<double, 2> DuffingTerms::response_range() const {
-  const double resonance_frequency = resonance();
-  const double lo = 0.75 * std::min(Omega, resonance_frequency);
-  double top = std::max(Omega, resonance_frequency);
-  if (cubic()) {
-    if (beta != 0.0 && alpha > 0.0)
-      for (double f : harmonic_balance_folds(*this, lo, 3.0 * top).omega) top = std::max(top, f);
-  } else if (eta > 0.0) {
-    // The backbone Omega(A)^2 = V''-weighted stiffness at the amplitude the forcing reaches at resonance.
-    const double A = std::min(F / (eta * resonance_frequency), std::isfinite(barrier()) ? barrier() : 1e6);
-    const double w2 = alpha + 0.75 * beta * A * A + 0.625 * gamma * A * A * A * A;
-    if (w2 > 0.0) top = std::max(top, std::sqrt(w2));
+// What every model of the family shares: the forcing F cos(theta), the choice of the cubic or
+// the full force law by the parameters, and the lane fast path. Derived writes rates_of<Cubic>,
+// its state equations.
+template <class Derived>
+struct DuffingFamily : DuffingTerms {
+  void forcing(double theta, double* out) const { out[0] = F * std::cos(theta); }
+  template <class Y, class DY>
+  void rates(const double* forcing_value, const Y& y, DY& dy) const {
+    const Derived& d = static_cast<const Derived&>(*this);
+    if (cubic()) {
+      d.template rates_of<true>(forcing_value, y, dy);
+    } else {
+      d.template rates_of<false>(forcing_value, y, dy);
+    }
   }
-  return {lo, 1.1 * top};
-}
+  template <class Fn>
+  void with_lanes(Fn&& f) const {
+    duffing_lanes(static_cast<const Derived&>(*this), f);
+  }
+};
+
+// The paper's model with white noise: state (x, v), dv gets sigma dW.
+struct Duffing : DuffingFamily<Duffing> {
+  static constexpr const char* kind = "duffing";
+  static constexpr const char* equation =
+      "x'' + (eta + delta x^2) x' + alpha x + beta x^3 + gamma x^5 = F cos(Omega t) + sigma xi(t)";
+  static constexpr int dof = 1, dim = 2, noise_dim = 1, forcing_dim = 1;
+  using State = Eigen::Matrix<double, dim, 1>;
+  static constexpr std::array<const char*, dim> state_names{{"x", "v"}};
+  static constexpr auto parameters = duffing_parameters<Duffing>();
+
+  template <bool Cubic, class Y, class DY>
+  void rates_of(const double* forcing_value, const Y& y, DY& dy) const {
+    dy[0] = y[1];
+    dy[1] = force<Cubic>(y[0], y[1], forcing_value[0]);
+  }
+  Eigen::Matrix2d jacobian(double /*t*/, const State& y) const {
+    Eigen::Matrix2d j;
+    j << 0.0, 1.0, stiffness(y[0], y[1]), damping(y[0]);
+    return j;
+  }
+  Eigen::Matrix<double, 2, 1> diffusion() const { return {0.0, 1.0}; }
+  // The damped linear oscillator, which the splitting schemes solve exactly.
+  Eigen::Matrix2d linear_part() const {
+    Eigen::Matrix2d l;
+    l << 0.0, 1.0, -alpha, -eta;
+    return l;
+  }
+  std::vector<State> orbit_guesses() const { return duffing_guesses(); }
+};
 
 }  // namespace escapade
+
+// DuffingTerms::response_range is defined there, after the harmonic-balance folds it uses.
+#include "escapade/models/duffing_analytic.hpp"

@@ -305,4 +305,21 @@ inline AnalyticFolds harmonic_balance_folds(const DuffingTerms& model, double om
   return folds;  // the scan runs upward in Omega, so already sorted
 }
 
+// Defined here, after the harmonic-balance folds it uses: whichever of the two headers comes first.
+inline std::array<double, 2> DuffingTerms::response_range() const {
+  const double resonance_frequency = resonance();
+  const double lo = 0.75 * std::min(Omega, resonance_frequency);
+  double top = std::max(Omega, resonance_frequency);
+  if (cubic()) {
+    if (beta != 0.0 && alpha > 0.0)
+      for (double f : harmonic_balance_folds(*this, lo, 3.0 * top).omega) top = std::max(top, f);
+  } else if (eta > 0.0) {
+    // The backbone Omega(A)^2 = V''-weighted stiffness at the amplitude the forcing reaches at resonance.
+    const double A = std::min(F / (eta * resonance_frequency), std::isfinite(barrier()) ? barrier() : 1e6);
+    const double w2 = alpha + 0.75 * beta * A * A + 0.625 * gamma * A * A * A * A;
+    if (w2 > 0.0) top = std::max(top, std::sqrt(w2));
+  }
+  return {lo, 1.1 * top};
+}
+
 }  // namespace escapade

@@ -20,7 +20,7 @@
 
 namespace escapade {
 
-struct DuffingOU : DuffingTerms {
+struct DuffingOU : DuffingFamily<DuffingOU> {
   static constexpr const char* kind = "duffing_ou";
   static constexpr const char* equation =
       "x'' + (eta + delta x^2) x' + alpha x + beta x^3 + gamma x^5 = F cos(Omega t) + z, tau_c z' = -z + sigma xi(t)";
@@ -34,20 +34,11 @@ struct DuffingOU : DuffingTerms {
       duffing_parameters<DuffingOU>(),
       std::array<Parameter<DuffingOU>, 1>{{{"tau_c", &DuffingOU::tau_c, "correlation time of the OU noise force", false}}});
 
-  void forcing(double theta, double* out) const { out[0] = F * std::cos(theta); }
   template <bool Cubic, class Y, class DY>
   void rates_of(const double* forcing_value, const Y& y, DY& dy) const {
     dy[0] = y[1];
     dy[1] = force<Cubic>(y[0], y[1], forcing_value[0]) + y[2];
     dy[2] = -y[2] / tau_c;
-  }
-  template <class Y, class DY>
-  void rates(const double* forcing_value, const Y& y, DY& dy) const {
-    cubic() ? rates_of<true>(forcing_value, y, dy) : rates_of<false>(forcing_value, y, dy);
-  }
-  template <class Fn>
-  void with_lanes(Fn&& f) const {
-    duffing_lanes(*this, f);
   }
   Eigen::Matrix3d jacobian(double /*t*/, const State& y) const {
     Eigen::Matrix3d j;
@@ -55,6 +46,12 @@ struct DuffingOU : DuffingTerms {
     return j;
   }
   Eigen::Matrix<double, dim, 1> diffusion() const { return {0.0, 0.0, 1.0 / tau_c}; }
+  // The damped linear oscillator driven by the OU force, which the splitting schemes solve exactly.
+  Eigen::Matrix3d linear_part() const {
+    Eigen::Matrix3d l;
+    l << 0.0, 1.0, 0.0, -alpha, -eta, 1.0, 0.0, 0.0, -1.0 / tau_c;
+    return l;
+  }
   std::vector<State> orbit_guesses() const {
     std::vector<State> out;
     for (const Eigen::Vector2d& g : duffing_guesses()) out.emplace_back(g[0], g[1], 0.0);
@@ -62,7 +59,7 @@ struct DuffingOU : DuffingTerms {
   }
 };
 
-struct DuffingBandpass : DuffingTerms {
+struct DuffingBandpass : DuffingFamily<DuffingBandpass> {
   static constexpr const char* kind = "duffing_bandpass";
   static constexpr const char* equation =
       "x'' + (eta + delta x^2) x' + alpha x + beta x^3 + gamma x^5 = F cos(Omega t) + w, "
@@ -81,21 +78,12 @@ struct DuffingBandpass : DuffingTerms {
                {"bandwidth", &DuffingBandpass::bandwidth, "bandwidth b of the band-pass noise", false},
            }});
 
-  void forcing(double theta, double* out) const { out[0] = F * std::cos(theta); }
   template <bool Cubic, class Y, class DY>
   void rates_of(const double* forcing_value, const Y& y, DY& dy) const {
     dy[0] = y[1];
     dy[1] = force<Cubic>(y[0], y[1], forcing_value[0]) + y[3];
     dy[2] = y[3];
     dy[3] = -omega_c * omega_c * y[2] - bandwidth * y[3];
-  }
-  template <class Y, class DY>
-  void rates(const double* forcing_value, const Y& y, DY& dy) const {
-    cubic() ? rates_of<true>(forcing_value, y, dy) : rates_of<false>(forcing_value, y, dy);
-  }
-  template <class Fn>
-  void with_lanes(Fn&& f) const {
-    duffing_lanes(*this, f);
   }
   Eigen::Matrix4d jacobian(double /*t*/, const State& y) const {
     Eigen::Matrix4d j = Eigen::Matrix4d::Zero();
@@ -109,6 +97,18 @@ struct DuffingBandpass : DuffingTerms {
     return j;
   }
   Eigen::Matrix<double, dim, 1> diffusion() const { return {0.0, 0.0, 0.0, bandwidth}; }
+  // The damped linear oscillator driven by the linear filter, which the splitting schemes solve exactly.
+  Eigen::Matrix4d linear_part() const {
+    Eigen::Matrix4d l = Eigen::Matrix4d::Zero();
+    l(0, 1) = 1.0;
+    l(1, 0) = -alpha;
+    l(1, 1) = -eta;
+    l(1, 3) = 1.0;
+    l(2, 3) = 1.0;
+    l(3, 2) = -omega_c * omega_c;
+    l(3, 3) = -bandwidth;
+    return l;
+  }
   std::vector<State> orbit_guesses() const {
     std::vector<State> out;
     for (const Eigen::Vector2d& g : duffing_guesses()) out.emplace_back(g[0], g[1], 0.0, 0.0);

@@ -4,6 +4,7 @@
 // Adding a model is its header and one line below.
 #include "escapade/models/duffing.hpp"
 #include "escapade/models/filtered_noise.hpp"
+#include "escapade/models/helmholtz.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -12,7 +13,8 @@
 #define ESCAPADE_MODELS(X) \
   X(Duffing)               \
   X(DuffingOU)             \
-  X(DuffingBandpass)
+  X(DuffingBandpass)       \
+  X(Helmholtz)
 
 namespace escapade {
 

@@ -1,13 +1,16 @@
 #pragma once
 // The SDE schemes a run can pick by name (escape_mc --scheme, Python scheme=): one line each.
+#include "escapade/core/sde/splitting.hpp"
 #include "escapade/core/sde/steppers.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#define ESCAPADE_SCHEMES(X) \
-  X(EulerMaruyama)          \
-  X(SemiImplicitEulerMaruyama)
+#define ESCAPADE_SCHEMES(X)  \
+  X(EulerMaruyama)           \
+  X(SemiImplicitEulerMaruyama) \
+  X(OuStrang)                \
+  X(Baoab)
 
 namespace escapade {
 

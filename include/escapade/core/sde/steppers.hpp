@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace escapade {
@@ -44,6 +45,33 @@ struct StepGrid {
   }
 };
 
+namespace detail {
+// a * b + c rounded once, as the source writes it (the build does not contract on its own).
+inline double fused(double a, double b, double c) { return __builtin_fma(a, b, c); }
+
+// Row i of a matrix times a vector given by its components v(j): the one inner product of the
+// steppers (noise increments, linear steps), written for plain arrays so that lanes vectorise.
+template <class M, class V>
+double row_dot(const M& m, int i, V&& v) {
+  double sum = 0.0;
+  for (int j = 0; j < int(M::ColsAtCompileTime); ++j) sum += m(i, j) * v(j);
+  return sum;
+}
+
+// The additive noise of a step, sigma sqrt(dt) G z: row i of it from normals z[0], z[stride], ...
+template <class S>
+struct Increment {
+  Eigen::Matrix<double, S::dim, S::noise_dim> scale;
+  Increment(const S& s, double dt, double sigma) : scale(sigma * std::sqrt(dt) * s.diffusion()) {
+    if (!scale.template topRows<S::dof>().isZero(0.0))
+      throw std::invalid_argument(std::string(S::kind) + ": noise must enter the velocities and auxiliary states only");
+  }
+  double operator()(int i, const double* z, int stride) const {
+    return row_dot(scale, i, [&](int j) { return z[j * stride]; });
+  }
+};
+}  // namespace detail
+
 // Explicit Euler-Maruyama, the paper's scheme: X' = X + f(t, X) dt + sigma G sqrt(dt) z.
 // Additive noise: strong order 1, weak order 1. On a lightly damped oscillator it adds an
 // anti-damping of about omega^2 dt to the energy decay rate.
@@ -55,27 +83,25 @@ class EulerMaruyama {
   static constexpr double strong_order = 1.0, weak_order = 1.0;
   static constexpr int normals_per_step = S::noise_dim;
 
-  EulerMaruyama(const S& s, double dt, double sigma) : s_(s), dt_(dt), noise_(sigma * std::sqrt(dt) * s.diffusion()) {}
+  EulerMaruyama(const S& s, double dt, double sigma) : s_(s), dt_(dt), noise_(s, dt, sigma) {}
 
+  // The displacements move with the old velocities (their drift, by the System interface) and take
+  // no noise; the rest take the drift and the noise.
   template <class Y>
   void step(const double* f_now, const double* /*f_next*/, Y& y, const double* z, int stride) const {
     double f[S::dim];
     s_.rates(f_now, y, f);
-    for (int i = 0; i < S::dim; ++i) y[i] += f[i] * dt_ + increment(i, z, stride);
+    for (int i = 0; i < S::dof; ++i) y[i] = detail::fused(f[i], dt_, y[i]);
+    for (int i = S::dof; i < S::dim; ++i) y[i] += detail::fused(f[i], dt_, noise_(i, z, stride));
   }
 
   const S& system() const { return s_; }
   double dt() const { return dt_; }
 
  private:
-  double increment(int i, const double* z, int stride) const {
-    double w = 0.0;
-    for (int j = 0; j < S::noise_dim; ++j) w += noise_(i, j) * z[j * stride];
-    return w;
-  }
   S s_;
   double dt_;
-  Eigen::Matrix<double, S::dim, S::noise_dim> noise_;
+  detail::Increment<S> noise_;
 };
 
 // Semi-implicit (symplectic) Euler-Maruyama: the velocities and auxiliary states take an explicit
@@ -90,19 +116,14 @@ class SemiImplicitEulerMaruyama {
   static constexpr double strong_order = 1.0, weak_order = 1.0;
   static constexpr int normals_per_step = S::noise_dim;
 
-  SemiImplicitEulerMaruyama(const S& s, double dt, double sigma)
-      : s_(s), dt_(dt), noise_(sigma * std::sqrt(dt) * s.diffusion()) {}
+  SemiImplicitEulerMaruyama(const S& s, double dt, double sigma) : s_(s), dt_(dt), noise_(s, dt, sigma) {}
 
   template <class Y>
   void step(const double* f_now, const double* /*f_next*/, Y& y, const double* z, int stride) const {
     double f[S::dim];
     s_.rates(f_now, y, f);
-    for (int i = S::dof; i < S::dim; ++i) {
-      double w = 0.0;
-      for (int j = 0; j < S::noise_dim; ++j) w += noise_(i, j) * z[j * stride];
-      y[i] += f[i] * dt_ + w;
-    }
-    for (int i = 0; i < S::dof; ++i) y[i] += y[S::dof + i] * dt_;
+    for (int i = S::dof; i < S::dim; ++i) y[i] += detail::fused(f[i], dt_, noise_(i, z, stride));
+    for (int i = 0; i < S::dof; ++i) y[i] = detail::fused(y[S::dof + i], dt_, y[i]);
   }
 
   const S& system() const { return s_; }
@@ -111,7 +132,7 @@ class SemiImplicitEulerMaruyama {
  private:
   S s_;
   double dt_;
-  Eigen::Matrix<double, S::dim, S::noise_dim> noise_;
+  detail::Increment<S> noise_;
 };
 
 // A scheme on the step grid of its system's forcing period, with the forcing tabulated at every
