@@ -5,8 +5,11 @@
 // advances many trajectories one forcing period in lockstep on a table of the forcing.
 #include "escapade/core/system.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstddef>
 #include <vector>
 
@@ -29,9 +32,24 @@ Y rk4_steps(Rate&& rate, double t0, Y y, double h, long steps) {
   return y;
 }
 
-// The noise-free flow of a system over `periods` forcing periods from t0.
+// At least `steps` per period, and enough that RK4 is stable for the system's fastest linear
+// mode at rest (|h lambda| <= 2.5, inside RK4's stability limit of 2.78 on the real axis): a stiff
+// noise filter (a band-pass of wide band) would otherwise blow the flow up.
+template <class S>
+int stable_rk4_steps(const S& s, int steps) {
+  const Eigen::Matrix<std::complex<double>, S::dim, 1> lambda =
+      Eigen::EigenSolver<Eigen::Matrix<double, S::dim, S::dim>>(s.jacobian(0.0, S::State::Zero()), false).eigenvalues();
+  double fastest = 0.0;
+  for (int i = 0; i < S::dim; ++i) fastest = std::max(fastest, std::abs(lambda[i]));
+  const double needed = std::ceil(period(s) * fastest / 2.5);
+  return needed < double(steps) || !std::isfinite(needed) ? steps : int(std::min(needed, 1e7));
+}
+
+// The noise-free flow of a system over `periods` forcing periods from t0 (steps_per_period raised
+// to what stability needs).
 template <class S>
 typename S::State flow(const S& s, typename S::State y, double t0, int periods, int steps_per_period) {
+  steps_per_period = stable_rk4_steps(s, steps_per_period);
   const double T = period(s), h = T / steps_per_period;
   auto rate = [&s](double t, const typename S::State& z) { return drift(s, t, z); };
   for (int p = 0; p < periods; ++p) y = rk4_steps(rate, t0 + T * p, y, h, steps_per_period);
@@ -56,7 +74,9 @@ class PeriodFlow {
  public:
   static constexpr int n = S::dim, fd = S::forcing_dim;
 
-  PeriodFlow(const S& s, double theta, int steps) : s_(s), steps_(steps), h_(period(s) / steps) {
+  PeriodFlow(const S& s, double theta, int steps)
+      : s_(s), steps_(stable_rk4_steps(s, steps)), h_(period(s) / steps_) {
+    steps = steps_;
     table_.resize(std::size_t(3 * steps * fd));
     for (int k = 0; k < steps; ++k) {
       s.forcing(theta + 2.0 * pi * k / steps, &table_[std::size_t((3 * k + 0) * fd)]);

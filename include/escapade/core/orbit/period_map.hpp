@@ -55,6 +55,7 @@ template <class S>
 FlowResult<S> flow_with_variations(const S& model, const typename S::State& y0, double t0, int periods, int steps_per_period,
                                    int sensitivity = parameter_index<S>()) {
   using State = typename S::State;
+  steps_per_period = stable_rk4_steps(model, steps_per_period);
   const double omega = model.Omega, h = 2.0 * pi / steps_per_period, tau0 = omega * t0;
   const bool wrt_omega = std::string(S::parameters[std::size_t(sensitivity)].name) == "Omega";
   double S::*member = S::parameters[std::size_t(sensitivity)].member;
