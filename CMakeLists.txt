@@ -9,7 +9,10 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
-option(ESCAPADE_NATIVE "Compile for this machine's instruction set (the noise generator vectorises with it)" ON)
+# Portable by default: the Monte Carlo kernel is compiled for the x86-64 baseline, AVX2 and AVX-512
+# and picks the best the CPU runs when the library loads. ON compiles everything for this machine
+# (scripts/setup.sh does, for the tests and benchmarks here).
+option(ESCAPADE_NATIVE "Compile escapade's own targets for this machine's instruction set" OFF)
 # Tests, benchmarks and the Python module are on by default only when escapade is the project
 # being built (not a subproject), and each is skipped with a message naming what it needs when that
 # is missing, unless it was asked for explicitly.
@@ -23,13 +26,39 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-maybe-uninitialized>)
 endif()
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Random123 REQUIRED)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 2 REQUIRED)
-find_package(SUNDIALS 6 REQUIRED)
-find_package(NLopt 2.7 REQUIRED)
+# Every prerequisite is looked for first, and what is missing is said in one message with the
+# package names that provide it (README: "Prerequisites").
+message(STATUS "escapade: looking for Eigen 3.4, Random123, OpenMP, nlohmann_json, CLI11, SUNDIALS 6, NLopt")
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+find_package(Random123 QUIET)
+find_package(OpenMP QUIET COMPONENTS CXX)
+find_package(nlohmann_json 3 QUIET)
+find_package(CLI11 2 QUIET)
+find_package(SUNDIALS 6 QUIET)
+find_package(NLopt 2.7 QUIET)
+set(escapade_missing "")
+foreach(dep IN ITEMS
+        "Eigen3|Eigen 3.4|libeigen3-dev|eigen|eigen"
+        "Random123|Random123|librandom123-dev|random123|random123"
+        "OpenMP|OpenMP for C++|libgomp (gcc)|openmp (llvm-openmp)|libomp"
+        "nlohmann_json|nlohmann_json 3|nlohmann-json3-dev|nlohmann_json|nlohmann-json"
+        "CLI11|CLI11 2|libcli11-dev|cli11|cli11"
+        "SUNDIALS|SUNDIALS 6 (CVODES)|libsundials-dev|sundials=6|sundials"
+        "NLopt|NLopt 2.7|libnlopt-cxx-dev|nlopt|nlopt")
+  string(REPLACE "|" ";" fields "${dep}")
+  list(GET fields 0 pkg)
+  list(GET fields 1 what)
+  list(GET fields 2 debian)
+  list(GET fields 3 conda)
+  list(GET fields 4 brew)
+  if(NOT ${pkg}_FOUND)
+    string(APPEND escapade_missing "\n  ${what}: Debian ${debian}, conda-forge ${conda}, Homebrew ${brew}")
+  endif()
+endforeach()
+if(escapade_missing)
+  message(FATAL_ERROR "escapade needs, and this machine lacks:${escapade_missing}\n"
+                      "Install them (scripts/setup.sh does on Debian) and configure again.")
+endif()
 
 # --- escapade::core: header-only model, noise, steppers, orbits, detector ---------------------
 configure_file(include/escapade/version.hpp.in "${PROJECT_BINARY_DIR}/include/escapade/version.hpp" @ONLY)
@@ -46,10 +75,12 @@ target_link_libraries(escapade_core INTERFACE Eigen3::Eigen Random123::Random123
 # No fused multiply-adds the source did not write: a contraction depends on the instruction set and
 # on how the compiler inlines, so results would differ between builds of the same source.
 target_compile_options(escapade_core INTERFACE "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno;-fopenmp-simd;-ffp-contract=off>")
-# The instruction set is part of the interface: Eigen's alignment, hence the layout of every
-# struct holding a fixed-size matrix, depends on it, so users compile with the library's flags.
+# The layout of every struct holding a fixed-size Eigen matrix is the same whatever the instruction
+# set (Eigen aligns to 16 bytes, not to AVX-512's 64), so the kernels compiled for different ones,
+# and a user's code compiled with other flags, share the library's structs.
+target_compile_definitions(escapade_core INTERFACE EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 if(ESCAPADE_NATIVE)
-  target_compile_options(escapade_core INTERFACE -march=native)
+  add_compile_options(-march=native)
 endif()
 
 # --- escapade::escapade: ensemble runner, statistics, output ----------------------------------
@@ -112,6 +143,11 @@ set(ESCAPADE_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Escapade")
 install(TARGETS escapade_core escapade EXPORT EscapadeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS escape_mc frequency_response basins sysid quasipotential RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# A pip install carries the commands inside the package, where its console scripts find them.
+if(SKBUILD AND NOT SKBUILD_STATE STREQUAL "editable")
+  install(TARGETS escape_mc frequency_response basins sysid quasipotential RUNTIME DESTINATION escapade/bin
+          COMPONENT python)
+endif()
 install(DIRECTORY include/escapade DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES "${PROJECT_BINARY_DIR}/include/escapade/version.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/escapade)
 install(EXPORT EscapadeTargets NAMESPACE escapade:: DESTINATION ${ESCAPADE_CMAKE_DIR})

@@ -20,7 +20,9 @@ def escapade_figures():
     out = subprocess.run([str(ROOT / "build" / "bench" / "bench_euler_maruyama")], capture_output=True, text=True,
                          check=True).stdout
     rows = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
-    return {(r["what"], r["threads"]): r["ns"] for r in rows}
+    figures = {(r["what"], r["threads"]): r["ns"] for r in rows if r["what"] != "scheme_step"}
+    schemes = {(r["scheme"], r["threads"]): r["ns"] for r in rows if r["what"] == "scheme_step"}
+    return figures, schemes
 
 
 def baseline_figures():
@@ -39,7 +41,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--json", help="also write the table as JSON")
     args = p.parse_args()
-    ours = escapade_figures()
+    ours, schemes = escapade_figures()
     baselines = baseline_figures()
     rows = [("escapade", t, ours[("em_step", t)], ours[("normal", t)]) for t in (1, 2)]
     rows += [(r["method"], r["threads"], r["step"]["median_ns"], r["normal"]["median_ns"]) for r in baselines["results"]]
@@ -49,8 +51,14 @@ def main():
               f"{normal:>10.2f} {normal / ours[('normal', threads)]:>11.1f}")
     print("targets on this machine: escapade <= 2.5 ns/step/traj on 1 core, <= 1.5 on 2; "
           "the paper's simulations took about 8600 ns")
+    print()
+    print(f"{'scheme':<30} {'threads':>7} {'ns/step/traj':>13} {'x explicit':>11}   (same run, dt = 1e-4)")
+    for (scheme, threads), ns in sorted(schemes.items(), key=lambda kv: (kv[0][1], kv[0][0])):
+        print(f"{scheme:<30} {threads:>7d} {ns:>13.2f} {ns / schemes[('euler-maruyama', threads)]:>11.2f}")
     if args.json:
-        pathlib.Path(args.json).write_text(json.dumps({"rows": rows, "baselines": baselines}, indent=2))
+        pathlib.Path(args.json).write_text(json.dumps({"rows": rows, "baselines": baselines,
+                                                       "schemes": [dict(scheme=k[0], threads=k[1], ns=v)
+                                                                   for k, v in schemes.items()]}, indent=2))
     return 0
 
 

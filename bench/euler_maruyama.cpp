@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   for (int threads : {1, 2}) {
     EnsembleSettings s;
     s.sigma = 0.0045;
+    s.scheme = "euler-maruyama";
     s.dt = 1e-4;
     s.trials = trials;
     s.periods = periods;
@@ -48,6 +49,27 @@ int main(int argc, char** argv) {
     });
     std::printf("{\"method\": \"escapade\", \"what\": \"em_step\", \"threads\": %d, \"ns\": %.4f, \"trajectories\": %u, \"steps\": %lld}\n",
                 threads, 1e9 * seconds / double(steps), trials, (long long)steps);
+  }
+  // Every scheme's cost per step per trajectory on the same work (the paper's dt, 64 trials), beside
+  // the explicit scheme's: the normals a step draws are most of it.
+  for (int threads : {1, 2}) {
+    for (const char* scheme : {"euler-maruyama", "semi-implicit-euler-maruyama", "ou-strang", "baoab"}) {
+      EnsembleSettings s;
+      s.sigma = 0.0045;
+      s.dt = 1e-4;
+      s.scheme = scheme;
+      s.trials = trials;
+      s.periods = periods;
+      s.threads = threads;
+      std::int64_t steps = 0;
+      const double seconds = median_seconds(repeats, [&] {
+        const EnsembleRun run = run_ensemble(problem, s);
+        steps = 0;
+        for (const TrialResult& t : run.trials) steps += t.periods * run.grid.steps_per_period;
+      });
+      std::printf("{\"method\": \"escapade\", \"what\": \"scheme_step\", \"scheme\": \"%s\", \"threads\": %d, \"ns\": %.4f}\n",
+                  scheme, threads, 1e9 * seconds / double(steps));
+    }
   }
   // The normals alone, in the kernel's blocks of noise_lanes trials and 256 steps.
   constexpr int lanes = noise_lanes;

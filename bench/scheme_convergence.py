@@ -18,7 +18,6 @@ import json
 import math
 import pathlib
 import sys
-import time
 
 import numpy as np
 
@@ -31,14 +30,14 @@ SCHEMES = ["euler-maruyama", "semi-implicit-euler-maruyama", "ou-strang", "baoab
 
 
 def run(model, sigma, scheme, steps, trials, periods, seed):
-    t0 = time.perf_counter()
     r = escapade.run_ensemble(model, sigma, trials=trials, periods=periods, steps_per_period=steps, scheme=scheme,
                               seed=seed, progress=False)
-    seconds = time.perf_counter() - t0
+    seconds = r["wall_seconds"]  # the run itself, after the attractors and the capture ball
     st = r["statistics"]
     rate, med = st["escape_rate"], st["median_escape_period"]
-    # se of log lambda from the events; se of lambda by the delta method
-    se = rate["rate_per_period"] / math.sqrt(max(rate["events"], 1))
+    # se of log lambda from the events; se of lambda by the delta method. No trial at risk (all
+    # diverged: a scheme unstable at this step) leaves the rate undefined.
+    se = rate["rate_per_period"] / math.sqrt(max(rate["events"], 1)) if rate["rate_per_period"] is not None else None
     work = int(np.sum(r["trials"]["periods"]))
     return dict(scheme=scheme, steps_per_period=steps, sigma=sigma, trials=trials, periods=periods, seed=seed,
                 rate=rate["rate_per_period"], rate_lower=rate["lower"], rate_upper=rate["upper"], rate_se=se,
@@ -73,16 +72,20 @@ def main():
         for scheme in SCHEMES:
             steps = list(ladder)
             n = trials
-            if scheme == "euler-maruyama" and not a.quick:
-                steps = [PAPER_STEPS] + steps
+            if scheme == "euler-maruyama":  # first order with anti-damping omega^2 dt: it needs small steps
+                steps = ([] if a.quick else [PAPER_STEPS]) + [16384, 4096, 1024]
             for s in steps:
-                cost_trials = n if s <= 2048 else max(2000, n // 10)
+                cost_trials = n if s <= 2048 else max(2000, n // 10) if s <= 16384 else 2000
                 r = run(model, sigma, scheme, s, cost_trials, horizon, 7)
                 lim = limits[sigma]
+                rows.append(r)
+                if r["rate"] is None:
+                    r["bias"], r["bias_interval"] = None, None
+                    print(f"  {scheme:29s} {s:6d} steps: rate undefined (every trial diverged: unstable at this step)")
+                    continue
                 r["bias"] = r["rate"] / lim["rate"] - 1
                 se = math.sqrt(r["rate_se"] ** 2 + lim["rate_se"] ** 2) / lim["rate"]
                 r["bias_interval"] = [r["bias"] - 1.96 * se, r["bias"] + 1.96 * se]
-                rows.append(r)
                 print(f"  {scheme:29s} {s:6d} steps: rate {r['rate']:.5g} [{r['rate_lower']:.4g}, {r['rate_upper']:.4g}]"
                       f" bias {100 * r['bias']:+6.2f}% [{100 * r['bias_interval'][0]:+.2f}, {100 * r['bias_interval'][1]:+.2f}]"
                       f"  median {r['median']} [{r['median_lower']}, {r['median_upper']}]"
@@ -99,7 +102,7 @@ def main():
         fig, axes = plt.subplots(1, len(a.sigma), figsize=(5 * len(a.sigma), 4.2), squeeze=False)
         for ax, sigma in zip(axes[0], a.sigma):
             for scheme, marker in zip(SCHEMES, "osD^"):
-                sel = [r for r in rows if r["sigma"] == sigma and r["scheme"] == scheme]
+                sel = [r for r in rows if r["sigma"] == sigma and r["scheme"] == scheme and r["bias"] is not None]
                 x = np.array([r["steps_per_period"] for r in sel])
                 y = 100 * np.array([r["bias"] for r in sel])
                 err = 100 * np.array([[r["bias"] - r["bias_interval"][0], r["bias_interval"][1] - r["bias"]] for r in sel]).T

@@ -51,13 +51,17 @@ py::dict ensemble(const S& model, double sigma, std::uint32_t trials, std::int64
   EnsembleRun run;
   Progress p;
   p.total = std::int64_t(trials) * periods;  // known now, so the bar has its length from the start
-  const auto t0 = std::chrono::steady_clock::now();
-  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  // wall_seconds is the run's, after the set-up, as escape_mc reports it.
+  std::chrono::steady_clock::time_point t0;
+  double wall = 0.0;
+  auto seconds = [&] { return wall > 0.0 ? wall : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   try {
     watched(
         [&] {
           problem = make_escape_problem(model, from, capture_radius, divergence_bound);
+          t0 = std::chrono::steady_clock::now();
           if (!p.cancelled()) run = run_ensemble(problem, s, &p);  // the set-up (about a second) does not poll
+          wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           return 0;
         },
         p, progress);
@@ -96,8 +100,8 @@ py::dict replay(const S& model, double sigma, std::uint32_t trial, std::int64_t 
 template <class S>
 void bind_for(py::module_& m) {
   m.def("run_ensemble", &ensemble<S>, py::arg("model"), py::arg("sigma"), py::kw_only(), py::arg("trials") = 200,
-        py::arg("periods") = 5000, py::arg("dt") = 1e-4, py::arg("steps_per_period") = 0,
-        py::arg("scheme") = "euler-maruyama", py::arg("seed") = 1, py::arg("threads") = 0, py::arg("start") = "high", py::arg("capture_radius") = 0.0,
+        py::arg("periods") = 5000, py::arg("dt") = 0.0, py::arg("steps_per_period") = 128,
+        py::arg("scheme") = "ou-strang", py::arg("seed") = 1, py::arg("threads") = 0, py::arg("start") = "high", py::arg("capture_radius") = 0.0,
         py::arg("divergence_bound") = 10.0, py::arg("first_trial") = 0, py::arg("tail_start") = -1.0,
         py::arg("progress") = py::none(),
         "Monte Carlo escape trials: escape_mc's summary (settings, problem, statistics, interrupted,\n"
@@ -105,8 +109,8 @@ void bind_for(py::module_& m) {
         "called in trial-periods a few times a second; Ctrl-C stops the run and raises KeyboardInterrupt\n"
         "carrying the partial result as its .result.");
   m.def("replay_trial", &replay<S>, py::arg("model"), py::arg("sigma"), py::arg("trial"), py::kw_only(),
-        py::arg("periods") = 5000, py::arg("dt") = 1e-4, py::arg("steps_per_period") = 0,
-        py::arg("scheme") = "euler-maruyama", py::arg("seed") = 1, py::arg("start") = "high", py::arg("capture_radius") = 0.0, py::arg("divergence_bound") = 10.0,
+        py::arg("periods") = 5000, py::arg("dt") = 0.0, py::arg("steps_per_period") = 128,
+        py::arg("scheme") = "ou-strang", py::arg("seed") = 1, py::arg("start") = "high", py::arg("capture_radius") = 0.0, py::arg("divergence_bound") = 10.0,
         "One trial alone, with its section point after every period.");
   m.def(
       "attractors",

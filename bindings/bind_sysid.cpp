@@ -5,6 +5,7 @@
 #include "escapade/io/atomic_file.hpp"
 #include "escapade/io/records.hpp"
 #include "escapade/sysid/fit.hpp"
+#include "escapade/sysid/fit_record.hpp"
 #include "escapade/sysid/simulated_sweep.hpp"
 #include "escapade/sysid/sweep_data.hpp"
 #include "escapade/sysid/trial_protocol.hpp"
@@ -32,10 +33,19 @@ SweepData sweep_from_arrays(const std::vector<double>& omega, const std::vector<
 void bind_sysid(py::module_& m) {
   m.def(
       "read_sweep",
-      [](const std::string& path, double f_n, double a_p) {
+      [](const std::string& path, double f_n, double a_p, const std::string& frequency_column,
+         const std::string& frequency_unit, const std::string& amplitude_column, const std::string& amplitude_unit,
+         const std::string& branch_column, const std::string& direction_column, const std::string& order_column) {
         SweepReadOptions o;
         o.f_n = f_n;
         o.a_p = a_p;
+        o.frequency_column = frequency_column;
+        o.frequency_unit = frequency_unit;
+        o.amplitude_column = amplitude_column;
+        o.amplitude_unit = amplitude_unit;
+        o.branch_column = branch_column;
+        o.direction_column = direction_column;
+        o.order_column = order_column;
         const SweepData d = read_sweep_csv(path, o);
         py::dict r;
         r["omega"] = numpy(d.omega);
@@ -44,26 +54,37 @@ void bind_sysid(py::module_& m) {
         r["a_p"] = d.a_p;
         r["f_n"] = d.f_n;
         r["branches_from_direction"] = d.branches_from_direction;
+        r["frequency_column"] = d.frequency_column;
+        r["frequency_unit"] = d.frequency_unit;
+        r["amplitude_column"] = d.amplitude_column;
+        r["amplitude_unit"] = d.amplitude_unit.empty() ? py::object(py::none()) : py::object(py::str(d.amplitude_unit));
+        r["amplitude_scale"] = to_python(amplitude_scale_record(d));
         return r;
       },
-      py::arg("path"), py::kw_only(), py::arg("f_n") = 20.0, py::arg("a_p") = 0.0,
-      "A sweep CSV as arrays: omega, amplitude (divided by a_p) and the branch sign (+1 high, -1 low).");
+      py::arg("path"), py::kw_only(), py::arg("f_n") = 20.0, py::arg("a_p") = 0.0, py::arg("frequency_column") = "",
+      py::arg("frequency_unit") = "", py::arg("amplitude_column") = "", py::arg("amplitude_unit") = "",
+      py::arg("branch_column") = "", py::arg("direction_column") = "", py::arg("order_column") = "",
+      "A sweep CSV as arrays: omega, amplitude (divided by a_p) and the branch sign (+1 high, -1 low). The\n"
+      "columns' names (empty: f_hz | omega, amplitude, branch, direction, order) and the frequency's unit (hz,\n"
+      "omega or rad/s; empty: from the column's name) as sysid's --*-column and --frequency-unit.");
   m.def(
       "fit_analytic",
       [](const std::vector<double>& omega, const std::vector<double>& amplitude, const std::vector<int>& sign) {
-        return to_python(to_json(fit_analytic(sweep_from_arrays(omega, amplitude, sign))));
+        return to_python(fit_record(fit_analytic(sweep_from_arrays(omega, amplitude, sign))));
       },
       py::arg("omega"), py::arg("amplitude"), py::arg("sign"),
-      "Step 1: the paper's analytic fit (Nayfeh's curve, eta = F0) with NLopt.");
+      "Step 1: the paper's analytic fit (Nayfeh's curve, eta = F0) with NLopt; with what it identifies\n"
+      "(identified, not_identified, identification: a null standard error is a parameter not identified).");
   m.def(
       "fit_numerical",
       [](const std::vector<double>& omega, const std::vector<double>& amplitude, const std::vector<int>& sign,
          const Duffing& start) {
         const SweepData d = sweep_from_arrays(omega, amplitude, sign);
-        return to_python(to_json(watched([&] { return fit_numerical(d, start); })));
+        return to_python(fit_record(watched([&] { return fit_numerical(d, start); })));
       },
       py::arg("omega"), py::arg("amplitude"), py::arg("sign"), py::arg("start"),
-      "Step 2: (beta, F, eta) refined against the continued response with NLopt BOBYQA, from `start`.");
+      "Step 2: (beta, F, eta) refined against the continued response with NLopt BOBYQA, from the analytic\n"
+      "step in units of the largest amplitude, from `start` and from scaled variants, keeping the best (starts).");
   m.def(
       "simulate_sweep",
       [](const Duffing& model, double f_high_hz, double f_low_hz, int frequencies, double f_n, double sigma,

@@ -39,5 +39,6 @@ fi
 if ! .venv/bin/python -m pip show -q escapade >/dev/null 2>&1; then
   echo "setup: installing escapade into .venv (editable; builds the C++ in build/)" >&2
   CMAKE_GENERATOR=Ninja .venv/bin/python -m pip install -q --no-build-isolation --no-deps -e . \
-    -Cbuild-dir=build -Ccmake.define.ESCAPADE_BUILD_TESTS=ON -Ccmake.define.ESCAPADE_BUILD_BENCH=ON
+    -Cbuild-dir=build -Ccmake.define.ESCAPADE_BUILD_TESTS=ON -Ccmake.define.ESCAPADE_BUILD_BENCH=ON \
+    -Ccmake.define.ESCAPADE_NATIVE=ON
 fi

@@ -51,4 +51,4 @@ from ._results import (  # noqa: F401
 
 OUTCOMES = ("escaped", "censored", "diverged")
 MODELS = (Duffing, DuffingOU, DuffingBandpass, Helmholtz)
-SCHEMES = ("euler-maruyama", "semi-implicit-euler-maruyama")
+SCHEMES = ("euler-maruyama", "semi-implicit-euler-maruyama", "ou-strang", "baoab")

@@ -9,19 +9,30 @@ from ._results import (BasinsResult, EnsembleResult, FrequencyResponseResult, Pr
                        ReplayResult, Result, SweepResult)
 
 
-def run_ensemble(model, sigma, *, trials=200, periods=5000, dt=1e-4, steps_per_period=0, scheme="euler-maruyama",
+DEFAULT_SCHEME, DEFAULT_STEPS = "ou-strang", 128  # the validated large step (README: "Large steps")
+
+
+def _grid(dt, steps_per_period):
+    """(dt, steps_per_period) for the C++ side: dt given, its grid; else the steps (default 128)."""
+    if dt is not None and steps_per_period is not None:
+        raise ValueError("give dt or steps_per_period, not both")
+    return (float(dt), 0) if dt is not None else (0.0, DEFAULT_STEPS if steps_per_period is None else steps_per_period)
+
+
+def run_ensemble(model, sigma, *, trials=200, periods=5000, dt=None, steps_per_period=None, scheme=DEFAULT_SCHEME,
                  seed=1, threads=0, start="high", capture_radius=0.0, divergence_bound=10.0, first_trial=0,
                  tail_start=-1.0, progress=None):
     """Monte Carlo escape trials of the noisy model from one attractor to the other, as escape_mc.
 
-    A whole number of steps per forcing period (dt_eff = T / round(T / dt)) of `scheme` (see
-    escapade.SCHEMES), Philox noise keyed by (seed, trial): trial i gives the same result on any
+    A whole number of steps per forcing period of `scheme` (see escapade.SCHEMES; the default is
+    the validated large step, ou-strang at 128 steps per period; the paper's is
+    scheme="euler-maruyama", dt=1e-4, dt_eff = T / round(T / dt)), Philox noise keyed by (seed, trial): trial i gives the same result on any
     thread count. A trial has escaped at the first phase-0 section point inside the destination
     attractor's capture ball (capture_radius 0: the largest safe one), diverged past
     |x| = divergence_bound, and is censored at the horizon `periods`.
 
     Parameters: model (any escapade model), sigma (noise intensity); keywords: trials, periods
-    (horizon in forcing periods), dt, steps_per_period (> 0: instead of dt), scheme, seed, threads (0: all), start ('high' or 'low'),
+    (horizon in forcing periods), steps_per_period or dt (not both), scheme, seed, threads (0: all), start ('high' or 'low'),
     capture_radius, divergence_bound, first_trial (the first trial's index), tail_start (period the
     escape rate's exponential tail starts at; -1: three relaxation times of the start attractor),
     progress (None: a bar in a notebook or when stderr is a terminal; True/False; or a callable
@@ -34,6 +45,7 @@ def run_ensemble(model, sigma, *, trials=200, periods=5000, dt=1e-4, steps_per_p
     Raises ValueError on bad arguments or an Omega without bistability, KeyboardInterrupt on Ctrl-C
     (its .result holds the trials done, censored where they stopped).
     """
+    dt, steps_per_period = _grid(dt, steps_per_period)
     with progress_callback(progress, f"sigma={sigma:g}", "trial-period") as cb:
         try:
             return EnsembleResult(_core.run_ensemble(
@@ -46,12 +58,13 @@ def run_ensemble(model, sigma, *, trials=200, periods=5000, dt=1e-4, steps_per_p
             raise
 
 
-def replay_trial(model, sigma, trial, *, periods=5000, dt=1e-4, steps_per_period=0, scheme="euler-maruyama", seed=1,
+def replay_trial(model, sigma, trial, *, periods=5000, dt=None, steps_per_period=None, scheme=DEFAULT_SCHEME, seed=1,
                  start="high", capture_radius=0.0, divergence_bound=10.0):
     """Trial `trial` of run_ensemble(model, sigma, ..., seed) alone, bit for bit, with its section
     point after every period: a ReplayResult with outcome ('escaped', 'censored', 'diverged'),
     periods (the escape or last period), section_points (periods x state dimension) and
     state_names."""
+    dt, steps_per_period = _grid(dt, steps_per_period)
     return ReplayResult(_core.replay_trial(model, sigma, trial, periods=periods, dt=dt,
                                            steps_per_period=steps_per_period, scheme=scheme, seed=seed,
                                            start=start, capture_radius=capture_radius,

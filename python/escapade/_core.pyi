@@ -53,8 +53,8 @@ def model_from_dict(record: Record) -> Model:
 
 # --- Monte Carlo ---------------------------------------------------------------------------------
 
-def run_ensemble(model: Model, sigma: float, *, trials: int = 200, periods: int = 5000, dt: float = 1e-4,
-                 scheme: str = "euler-maruyama", seed: int = 1, threads: int = 0, start: str = "high",
+def run_ensemble(model: Model, sigma: float, *, trials: int = 200, periods: int = 5000, dt: float = 0.0,
+                 steps_per_period: int = 128, scheme: str = "ou-strang", seed: int = 1, threads: int = 0, start: str = "high",
                  capture_radius: float = 0.0, divergence_bound: float = 10.0, first_trial: int = 0,
                  tail_start: float = -1.0, progress: Progress = None) -> Record:
     """escape_mc's summary: settings {version, model, period, sigma, scheme, dt_requested, dt_eff,
@@ -67,8 +67,8 @@ def run_ensemble(model: Model, sigma: float, *, trials: int = 200, periods: int 
     events}, survival_resampled {time, mean, std_dev, bin_size, draws}}, interrupted,
     wall_seconds; and trials {trial, outcome, periods, <state names>} (escape_mc's CSV)."""
 
-def replay_trial(model: Model, sigma: float, trial: int, *, periods: int = 5000, dt: float = 1e-4,
-                 scheme: str = "euler-maruyama", seed: int = 1, start: str = "high", capture_radius: float = 0.0,
+def replay_trial(model: Model, sigma: float, trial: int, *, periods: int = 5000, dt: float = 0.0,
+                 steps_per_period: int = 128, scheme: str = "ou-strang", seed: int = 1, start: str = "high", capture_radius: float = 0.0,
                  divergence_bound: float = 10.0) -> Record:
     """{trial, outcome, periods, section_points (periods x dim), state_names}."""
 
@@ -119,11 +119,17 @@ def basins(model: Model, *, nx: int = 401, nv: int = 401, x_min: float = -1.5, x
 
 # --- system identification -----------------------------------------------------------------------
 
-def read_sweep(path: str, *, f_n: float = 20.0, a_p: float = 0.0) -> Record:
-    """{omega, amplitude, sign, a_p, f_n, branches_from_direction}."""
+def read_sweep(path: str, *, f_n: float = 20.0, a_p: float = 0.0, frequency_column: str = "",
+               frequency_unit: str = "", amplitude_column: str = "", amplitude_unit: str = "",
+               branch_column: str = "", direction_column: str = "", order_column: str = "") -> Record:
+    """{omega, amplitude, sign, a_p, f_n, branches_from_direction, frequency_column, frequency_unit,
+    amplitude_column, amplitude_unit, amplitude_scale}. Empty column names: f_hz | omega, amplitude,
+    branch, direction, order; frequency_unit hz, omega or rad/s (empty: from the column's name)."""
 def fit_analytic(omega: Sequence[float], amplitude: Sequence[float], sign: Sequence[int]) -> Record:
-    """{step, algorithm, values, std_errors, cost, rms, evaluations, stop_reason, model}."""
-def fit_numerical(omega: Sequence[float], amplitude: Sequence[float], sign: Sequence[int], start: Duffing) -> Record: ...
+    """{step, algorithm, values, std_errors (None: not identified), cost, rms, evaluations, stop_reason,
+    model, identified, not_identified, identification, condition_number, residual_at_precision[, note]}."""
+def fit_numerical(omega: Sequence[float], amplitude: Sequence[float], sign: Sequence[int], start: Duffing) -> Record:
+    """As fit_analytic, with starts [{start, rms}] and best_start."""
 def simulate_sweep(model: Duffing, *, f_high_hz: float = 20.0, f_low_hz: float = 15.0, frequencies: int = 51,
                    f_n: float = 20.0, sigma: float = 0.0, measurement_noise: float = 0.0, seed: int = 1,
                    csv_path: str = "") -> Record:

@@ -131,8 +131,10 @@ def survival(ax, curves, labels, colours):
     ax.set_ylabel(r"$P_H(t)$, probability of remaining high")
 
 
-def log_rate(ax, sigma, rate, lower, upper, fit):
-    """log lambda against 1 / sigma^2 with the fitted line log lambda = -U / sigma^2 + log C."""
+def log_rate(ax, sigma, rate, lower, upper, fit, minimum_action=None):
+    """log lambda against 1 / sigma^2 with the fitted line log lambda = -U / sigma^2 + log C and,
+    given the minimum-action barrier, a line of that slope through the lowest-noise point (the
+    paper's headline comparison: the slopes must agree as sigma falls)."""
     sigma, rate, lower, upper = map(np.asarray, (sigma, rate, lower, upper))
     x = 1.0 / sigma**2
     ax.errorbar(x, np.log(rate), yerr=[np.log(rate) - np.log(lower), np.log(upper) - np.log(rate)], fmt="o",
@@ -140,6 +142,10 @@ def log_rate(ax, sigma, rate, lower, upper, fit):
     xs = np.linspace(x.min(), x.max(), 50)
     ax.plot(xs, fit["log_prefactor"] - fit["barrier"] * xs, "-", color="#d62728",
             label=f"fit: $U$ = {fit['barrier']:.3g} [{fit['lower']:.3g}, {fit['upper']:.3g}]")
+    if minimum_action is not None:
+        i = int(np.argmax(x))
+        ax.plot(xs, np.log(rate[i]) - minimum_action * (xs - x[i]), "--", color="#1f77b4",
+                label=f"minimum action: slope $-U$ = $-${minimum_action:.4g}")
     ax.set_xlabel(r"$1/\sigma^2$")
     ax.set_ylabel(r"$\log\lambda$ ($\lambda$ per forcing period)")
 

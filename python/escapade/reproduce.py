@@ -26,20 +26,22 @@ from . import plot
 PAPER = dict(eta=0.009, alpha=1.0, beta=-0.48, F=0.007)
 F_N = 20.0
 
-# Sizes: the paper's (200 trials per point, 5000 periods, dt = 1e-4, sigma 0.003 to 0.0049), and
-# a quick set for tests and a first look. Quick keeps the paper's dt: explicit Euler-Maruyama at
-# dt = 1e-3 adds an anti-damping of about dt/2 against eta/2 = 0.0045 and makes escapes four times
-# slower (median 1276 instead of 291 periods at sigma = 0.0045); it saves time by fewer trials, a
-# shorter horizon, sigma from 0.0036 up (where the median is well inside 2000 periods) and coarser
-# basin grids.
+# Sizes: the paper's (200 trials per point, 5000 periods, sigma 0.003 to 0.0049), and a quick set
+# for tests and a first look. The Monte Carlo runs the validated large step (ou-strang at 128 steps
+# per period; README "Large steps"), which also affords the rate figure's extension to small noise
+# (U / sigma^2 up to about 8, horizons where at least half the trials escape); --paper-scheme runs
+# the paper's explicit Euler-Maruyama at dt = 1e-4 instead, on the paper's range alone.
 SIZES = {
-    "paper": dict(trials=200, periods=5000, dt=1e-4, sigmas=[0.0030, 0.0033, 0.0036, 0.0039, 0.0042, 0.0045, 0.0049],
+    "paper": dict(trials=200, periods=5000, sigmas=[0.0030, 0.0033, 0.0036, 0.0039, 0.0042, 0.0045, 0.0049],
+                  rate_sigmas=[(0.0023, 400000), (0.0025, 150000), (0.0027, 60000)],
                   frequencies_hz=[17.5, 18.0, 18.5, 19.0], frequency_sigma=0.0049, basin_grid=1000,
                   trial_sigma=0.0045),
-    "quick": dict(trials=64, periods=2000, dt=1e-4, sigmas=[0.0036, 0.0040, 0.0045, 0.0050],
+    "quick": dict(trials=64, periods=2000, sigmas=[0.0036, 0.0040, 0.0045, 0.0050], rate_sigmas=[(0.0030, 20000)],
                   frequencies_hz=[17.5, 18.0, 18.5, 19.0], frequency_sigma=0.0049, basin_grid=301,
                   trial_sigma=0.0045),
 }
+LARGE_STEP = dict(scheme="ou-strang", steps_per_period=128)
+PAPER_SCHEME = dict(scheme="euler-maruyama", dt=1e-4)
 SEED = 1
 
 
@@ -100,22 +102,26 @@ def _jsonable(x):
 class Context:
     """The run's settings, output folder, shared ensembles and progress."""
 
-    def __init__(self, out, size, progress):
+    def __init__(self, out, size, progress, paper_scheme=False):
         self.out = pathlib.Path(out)
         self.size_name = size
         self.size = SIZES[size]
         self.progress = progress
+        self.grid = PAPER_SCHEME if paper_scheme else LARGE_STEP
+        self.paper_scheme = paper_scheme
+        self._barrier = None
         self.ensembles = {}
         self.overall = None  # the bar over all planned trial-periods, with the time left
         self.overall_done = 0
         self.mc_work, self.mc_seconds = 0, 0.0  # trial-periods integrated, and their time
 
     def base_settings(self):
-        return dict(model=PAPER, f_n=F_N, size=self.size_name, seed=SEED, version=escapade.__version__,
-                    scheme="explicit Euler-Maruyama, dt_eff = T / round(T / dt); Philox4x32-10 noise")
+        return dict(model=PAPER, f_n=F_N, size=self.size_name, seed=SEED, version=escapade.__version__, **self.grid,
+                    noise="Philox4x32-10, Box-Muller")
 
-    def ensemble(self, Omega, sigma):
-        key = (round(Omega, 12), round(sigma, 12))
+    def ensemble(self, Omega, sigma, periods=None):
+        periods = periods or self.size["periods"]
+        key = (round(Omega, 12), round(sigma, 12), periods)
         if key not in self.ensembles:
             s = self.size
             offset = self.overall_done
@@ -126,10 +132,10 @@ class Context:
                     self.overall.refresh()
 
             t0 = time.perf_counter()
-            run = escapade.run_ensemble(model(Omega), sigma, trials=s["trials"], periods=s["periods"], dt=s["dt"],
+            run = escapade.run_ensemble(model(Omega), sigma, trials=s["trials"], periods=periods, **self.grid,
                                         seed=SEED, progress=tick if self.overall is not None else False)
             run["wall_seconds"] = time.perf_counter() - t0
-            self.overall_done += s["trials"] * s["periods"]
+            self.overall_done += s["trials"] * periods
             self.ensembles[key] = run
             self.mc_work += int(run["trials"]["periods"].sum())
             self.mc_seconds += run["wall_seconds"]
@@ -142,12 +148,25 @@ class Context:
                       file=sys.stderr, flush=True)
         return self.ensembles[key]
 
+    def minimum_action_barrier(self):
+        """U high -> low at Omega = 0.9 by direct minimisation, computed once."""
+        if self._barrier is None:
+            self._barrier = escapade.quasipotential(model(0.9), "high_to_low", method="direct")["barrier"]
+        return self._barrier
+
+    def rate_sigmas(self):
+        """The rate figure's extension to small noise, (sigma, horizon); none with the paper's scheme."""
+        return [] if self.paper_scheme else self.size["rate_sigmas"]
+
     def planned_points(self):
         s = self.size
-        return len({(0.9, x) for x in s["sigmas"]} | {(f / F_N, s["frequency_sigma"]) for f in s["frequencies_hz"]})
+        return len({(0.9, x) for x in s["sigmas"]} | {(f / F_N, s["frequency_sigma"]) for f in s["frequencies_hz"]}) + \
+            len(self.rate_sigmas())
 
     def planned_trial_periods(self):
-        return self.planned_points() * self.size["trials"] * self.size["periods"]
+        s = self.size
+        main = (self.planned_points() - len(self.rate_sigmas())) * s["trials"] * s["periods"]
+        return main + sum(s["trials"] * p for _, p in self.rate_sigmas())
 
     def save(self, name, fig, arrays, meta):
         """NAME.png, NAME.pdf, NAME.npz, NAME.json; returns the file names."""
@@ -295,11 +314,11 @@ def fig_trial(ctx):
     run = ctx.ensemble(0.9, sigma) if sigma in s["sigmas"] else None
     # The first trial that escapes; its replay draws the same noise as in the ensemble.
     trial = int(np.flatnonzero(run["trials"]["outcome"] == "escaped")[0]) if run is not None else 0
-    seen = escapade.replay_trial(m, sigma, trial, periods=s["periods"], dt=s["dt"], seed=SEED)
+    seen = escapade.replay_trial(m, sigma, trial, periods=s["periods"], **ctx.grid, seed=SEED)
     escape = int(seen["periods"])
     # The same trial again with a capture ball too small to hit: its path past the escape, to
     # show it settled on the low attractor (the noise does not depend on the detector).
-    after = escapade.replay_trial(m, sigma, trial, periods=min(s["periods"], escape + max(200, escape // 2)), dt=s["dt"],
+    after = escapade.replay_trial(m, sigma, trial, periods=min(s["periods"], escape + max(200, escape // 2)), **ctx.grid,
                                   seed=SEED, capture_radius=1e-12)
     pts = after["section_points"]
     periods = np.arange(1, len(pts) + 1)
@@ -308,11 +327,11 @@ def fig_trial(ctx):
     hn, ln = (float(np.hypot(*a[k]["section_point"])) for k in ("high", "low"))
     fig, (ax,) = _figure(1, width=7.0, height=4.0)
     plot.trial_norm(ax, periods, norm, escape, hn, ln)
-    ax.set_title(f"One Euler-Maruyama trial (trial {trial}), $\\sigma$ = {sigma:g}, $\\Omega$ = 0.9", fontsize=10)
+    ax.set_title(f"One trial ({ctx.grid['scheme']}, trial {trial}), $\\sigma$ = {sigma:g}, $\\Omega$ = 0.9", fontsize=10)
     ax.legend(fontsize=8, loc="center left")  # below the high attractor, before the escape: empty
     fig.tight_layout()
     numbers = {"trial": trial, "escape period": escape, "high attractor norm": hn, "low attractor norm": ln}
-    settings = dict(Omega=0.9, sigma=sigma, trial=trial, dt=s["dt"], seed=SEED)
+    settings = dict(Omega=0.9, sigma=sigma, trial=trial, **ctx.grid, seed=SEED)
     files = ctx.save(name, fig, dict(periods=periods, norm=norm, section_points=pts, escape_period=escape),
                      dict(ctx.base_settings(), figure=settings, numbers=numbers))
     return Record(name, "One trial: norm of the section point", "Euclidean norm of the phase-0 section point "
@@ -351,7 +370,7 @@ def fig_median_sigma(ctx):
                   escaped=np.array([r["statistics"]["escaped"] for _, r in runs]),
                   **{f"periods_{i}": r["trials"]["periods"] for i, (_, r) in enumerate(runs)},
                   **{f"outcome_{i}": r["trials"]["outcome"] for i, (_, r) in enumerate(runs)})
-    settings = dict(Omega=0.9, sigmas=s["sigmas"], trials=s["trials"], periods=s["periods"], dt=s["dt"], seed=SEED)
+    settings = dict(Omega=0.9, sigmas=s["sigmas"], trials=s["trials"], periods=s["periods"], **ctx.grid, seed=SEED)
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
     return Record(name, "Median escape time and escape times against sigma",
                   "From the high attractor at Omega = 0.9; medians with Brookmeyer-Crowley 95% intervals; in the box "
@@ -387,7 +406,7 @@ def fig_survival_sigma(ctx):
     name = "survival_vs_sigma"
     runs = _sigma_runs(ctx)
     s = ctx.size
-    settings = dict(Omega=0.9, sigmas=s["sigmas"], trials=s["trials"], periods=s["periods"], dt=s["dt"], seed=SEED,
+    settings = dict(Omega=0.9, sigmas=s["sigmas"], trials=s["trials"], periods=s["periods"], **ctx.grid, seed=SEED,
                     bin_size=min(50, s["trials"]), draws=10)
     numbers, files = _survival_figure(ctx, name, [r for _, r in runs], [f"{x:g}" for x, _ in runs],
                                       r"$P_H(t)$ at $\Omega = 0.9$ (18 Hz) for several $\sigma$", settings, "sigma",
@@ -407,7 +426,7 @@ def fig_survival_frequency(ctx):
     runs = _frequency_runs(ctx)
     s = ctx.size
     settings = dict(frequencies_hz=s["frequencies_hz"], sigma=s["frequency_sigma"], trials=s["trials"],
-                    periods=s["periods"], dt=s["dt"], seed=SEED, bin_size=min(50, s["trials"]), draws=10)
+                    periods=s["periods"], **ctx.grid, seed=SEED, bin_size=min(50, s["trials"]), draws=10)
     numbers, files = _survival_figure(ctx, name, [r for _, r in runs], [f"{f:g} Hz" for f, _ in runs],
                                       f"$P_H(t)$ at $\\sigma$ = {s['frequency_sigma']:g} for several forcing frequencies",
                                       settings, "f", "forcing frequency")
@@ -431,7 +450,7 @@ def fig_boxes_frequency(ctx):
                   **{f"periods_{i}": r["trials"]["periods"] for i, (_, r) in enumerate(runs)},
                   **{f"outcome_{i}": r["trials"]["outcome"] for i, (_, r) in enumerate(runs)})
     settings = dict(frequencies_hz=s["frequencies_hz"], sigma=s["frequency_sigma"], trials=s["trials"],
-                    periods=s["periods"], dt=s["dt"], seed=SEED)
+                    periods=s["periods"], **ctx.grid, seed=SEED)
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
     return Record(name, "Escape times against the forcing frequency",
                   "Box 25-75%, whiskers 5-95%; a trial that did not escape counts at the horizon; % escaped on top.",
@@ -440,24 +459,33 @@ def fig_boxes_frequency(ctx):
 
 def fig_log_rate(ctx):
     name = "log_rate_vs_inverse_sigma2"
-    runs = _sigma_runs(ctx)
+    # The paper's sigma range and, with the large step, its extension to small noise.
+    runs = [(sg, ctx.size["periods"], r) for sg, r in _sigma_runs(ctx)]
+    runs += [(sg, p, ctx.ensemble(0.9, sg, periods=p)) for sg, p in ctx.rate_sigmas()]
+    runs.sort(key=lambda x: x[0])
     s = ctx.size
-    sig = np.array([x for x, _ in runs])
-    rates = [r["statistics"]["escape_rate"] for _, r in runs]
+    sig = np.array([x for x, _, _ in runs])
+    rates = [r["statistics"]["escape_rate"] for _, _, r in runs]
     rate, lo, hi = (np.array([_number(q[k]) for q in rates]) for k in ("rate_per_period", "lower", "upper"))
     fit = barrier_fit(sig, rate, lo, hi)
+    # The lowest-noise half of the range (the largest U / sigma^2): where the prefactor bends the
+    # line least, the slope nears the minimum-action barrier.
+    half = sig <= np.median(sig)
+    low_fit = barrier_fit(sig[half], rate[half], lo[half], hi[half]) if half.sum() >= 2 else None
+    u_min = ctx.minimum_action_barrier()
     import matplotlib
     colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.9, len(runs)))
     fig, (ax1, ax2) = _figure(2, width=5.4)
     # lambda(sigma, t) = -log P(t) / t from the Kaplan-Meier curve: it levels off at the rate.
-    for (x, r), c in zip(runs, colours):
+    for (x, horizon, r), c in zip(runs, colours):
         km = r["statistics"]["survival_kaplan_meier"]
         t, p = np.asarray(km["time"][1:]), np.asarray(km["survival"][1:])
         ok = p > 0
         ax1.plot(t[ok], -np.log(p[ok]) / t[ok], color=c, label=f"$\\sigma$ = {x:g}")
         rate_x = r["statistics"]["escape_rate"]
         if _number(rate_x["rate_per_period"]) > 0:
-            ax1.plot([rate_x["tail_start"], s["periods"]], [rate_x["rate_per_period"]] * 2, ":", color=c, lw=1.2)
+            ax1.plot([rate_x["tail_start"], horizon], [rate_x["rate_per_period"]] * 2, ":", color=c, lw=1.2)
+    ax1.set_xscale("log")
     ax1.set_yscale("log")
     low, high = ax1.get_ylim()
     ax1.set_ylim(low / 8, high)  # room below the curves for the legend
@@ -466,22 +494,29 @@ def fig_log_rate(ctx):
     ax1.set_title("(a) escape rate estimate against time; dotted: the tail's rate", fontsize=9)
     ax1.legend(fontsize=7, ncol=2, loc="lower right")
     ok = rate > 0
-    plot.log_rate(ax2, sig[ok], rate[ok], lo[ok], hi[ok], fit)
+    plot.log_rate(ax2, sig[ok], rate[ok], lo[ok], hi[ok], fit, minimum_action=u_min)
     ax2.set_title(r"(b) $\log\lambda$ against $1/\sigma^2$: the slope is $-U$", fontsize=9)
     ax2.legend(fontsize=8)
     fig.tight_layout()
-    numbers = {"U (fit)": fit["barrier"], "U 95% low": fit["lower"], "U 95% high": fit["upper"],
-               "log C": fit["log_prefactor"], "U paper (Monte Carlo fit)": 4.2e-5}
+    numbers = {"U (fit, all sigma)": fit["barrier"], "U 95% low": fit["lower"], "U 95% high": fit["upper"],
+               "log C": fit["log_prefactor"], "U paper (Monte Carlo fit)": 4.2e-5, "U minimum action": u_min,
+               "U / sigma^2 range": f"{u_min / sig.max() ** 2:.2f} to {u_min / sig.min() ** 2:.2f}"}
+    if low_fit is not None:
+        numbers.update({"U (fit, lowest-noise half)": low_fit["barrier"], "U lowest-noise half 95% low": low_fit["lower"],
+                        "U lowest-noise half 95% high": low_fit["upper"],
+                        "lowest-noise half sigma": f"{sig[half].min():g} to {sig[half].max():g}"})
     numbers.update({f"rate at sigma={x:g} (per period)": float(v) for x, v in zip(sig, rate)})
-    arrays = dict(sigma=sig, rate=rate, rate_lower=lo, rate_upper=hi,
+    arrays = dict(sigma=sig, rate=rate, rate_lower=lo, rate_upper=hi, horizon=np.array([p for _, p, _ in runs]),
                   events=np.array([q["events"] for q in rates]), tail_start=np.array([q["tail_start"] for q in rates]))
-    settings = dict(Omega=0.9, sigmas=s["sigmas"], trials=s["trials"], periods=s["periods"], dt=s["dt"], seed=SEED,
+    settings = dict(Omega=0.9, sigmas=[float(x) for x in sig], horizons=[int(p) for _, p, _ in runs], trials=s["trials"],
+                    **ctx.grid, seed=SEED,
                     rate="exponential tail after three relaxation times, exact Poisson 95% interval",
                     fit="escapade.barrier_fit: weighted least squares on log lambda, weights from the rate intervals")
-    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers, fit=fit))
+    files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers, fit=fit,
+                                             fit_lowest_noise_half=low_fit))
     return Record(name, "Quasipotential from the escape rates",
-                  "log lambda = -U/sigma^2 + log C fitted across sigma; U is the barrier high -> low.",
-                  settings, numbers, files)
+                  "log lambda = -U/sigma^2 + log C fitted across sigma (and over the lowest-noise half alone), beside "
+                  "the minimum-action slope; U is the barrier high -> low.", settings, numbers, files)
 
 
 def _orbit(m, point, periods=1.0, t0=0.0, samples=400):
@@ -580,7 +615,7 @@ def fig_quasipotential_frequency(ctx):
     fig, (ax,) = _figure(1, width=7.0, height=4.8)
     marks = [(0.9 * F_N, 4.21e-5, "paper, 18 Hz (action plot)", "k^"), (0.9 * F_N, 2.82e-3, None, "k^")]
     # The Monte Carlo fit at 18 Hz, when this run made the sigma ensembles.
-    runs = [(sg, r) for (w, sg), r in ctx.ensembles.items() if w == round(0.9, 12)]
+    runs = [(sg, r) for (w, sg, _), r in ctx.ensembles.items() if w == round(0.9, 12)]
     mc = None
     if len(runs) >= 2:
         sig = np.array([x for x, _ in runs])
@@ -640,12 +675,18 @@ def _fmt(v):
     return str(v)
 
 
+def _grid_words(grid):
+    if "dt" in grid:
+        return f"{grid['scheme']} at dt = {grid['dt']:g} (the paper's scheme)"
+    return f"{grid['scheme']} at {grid['steps_per_period']} steps per forcing period"
+
+
 def write_report(out, records, ctx, seconds):
     lines = [f"# escapade {escapade.__version__}: the paper's simulation figures", "",
              f"Sizes: `{ctx.size_name}` ({ctx.size['trials']} trials per point, {ctx.size['periods']} periods, "
-             f"dt = {ctx.size['dt']:g}, seed {SEED}); made in {seconds:.0f} s. Model: x'' + {PAPER['eta']} x' + x "
+             f"seed {SEED}); made in {seconds:.0f} s. Model: x'' + {PAPER['eta']} x' + x "
              f"- {-PAPER['beta']} x^3 = {PAPER['F']} cos(Omega t) + sigma xi, f = Omega x {F_N:g} Hz. "
-             "Monte Carlo: explicit Euler-Maruyama, Philox noise; an escape is the first phase-0 section point "
+             f"Monte Carlo: {_grid_words(ctx.grid)}, Philox noise; an escape is the first phase-0 section point "
              "inside the low attractor's capture ball.", ""]
     for r in records:
         lines += [f"## {r.title}", "", r.description, "", "Files: " + ", ".join(f"`{f}`" for f in r.files), "",
@@ -655,11 +696,12 @@ def write_report(out, records, ctx, seconds):
     (pathlib.Path(out) / "report.md").write_text("\n".join(lines))
 
 
-def reproduce(out, quick=False, only=None, progress=None):
-    """Makes the figures (all, or those named in `only`) in `out`; returns their Records."""
+def reproduce(out, quick=False, only=None, progress=None, paper_scheme=False):
+    """Makes the figures (all, or those named in `only`) in `out`; returns their Records.
+    paper_scheme: the Monte Carlo with the paper's explicit Euler-Maruyama at dt = 1e-4."""
     import matplotlib
     matplotlib.use("Agg")  # headless: files only
-    ctx = Context(out, "quick" if quick else "paper", progress)
+    ctx = Context(out, "quick" if quick else "paper", progress, paper_scheme)
     figures = [f for name, f in FIGURES.items() if not only or name in only]
     show = sys.stderr.isatty() if progress is None else progress
     if show:
@@ -694,11 +736,14 @@ def main(argv=None):
     p.add_argument("--quick", action="store_true", help="reduced sizes: a few minutes on two cores")
     p.add_argument("--only", nargs="+", metavar="FIGURE",
                    choices=list(FIGURES), help="make only these figures")
+    p.add_argument("--paper-scheme", action="store_true",
+                   help="the Monte Carlo with the paper's explicit Euler-Maruyama at dt = 1e-4 (its own numbers; slower)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     a = p.parse_args(argv)
     os.makedirs(a.out, exist_ok=True)
     try:
-        records = reproduce(a.out, quick=a.quick, only=a.only, progress=False if a.no_progress else None)
+        records = reproduce(a.out, quick=a.quick, only=a.only, progress=False if a.no_progress else None,
+                            paper_scheme=a.paper_scheme)
     except KeyboardInterrupt:
         print("reproduce: interrupted; report.md lists the figures made", file=sys.stderr)
         return 130

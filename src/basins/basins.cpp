@@ -57,7 +57,7 @@ struct Classifier {
 // One thread's lockstep block: pulls grid points from `next` until none is left. A grid point
 // (x[j], v[i]) is the state with q_0 = x[j], q_0' = v[i] and every other component 0.
 template <class S, int L, class Flow>
-void run_block(const Flow& stepper, const Classifier<S>& classify, const std::vector<double>& xs,
+ESCAPADE_KERNEL void run_block(const Flow& stepper, const Classifier<S>& classify, const std::vector<double>& xs,
                const std::vector<double>& vs, std::atomic<std::int64_t>& next, std::uint8_t* labels, Progress* progress) {
   constexpr int n = S::dim;
   const std::int64_t nx = std::int64_t(xs.size()), total = nx * std::int64_t(vs.size());

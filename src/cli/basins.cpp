@@ -36,17 +36,17 @@ int run(int argc, char** argv) {
   app.option_defaults()->always_capture_default();
   cli::add_model_options(app, model);
   cli::add_frequency_options(app, frequency);
-  app.add_option("--x-min", s.x_min, "box: smallest x");
-  app.add_option("--x-max", s.x_max, "box: largest x");
-  app.add_option("--v-min", s.v_min, "box: smallest v");
-  app.add_option("--v-max", s.v_max, "box: largest v");
-  app.add_option("--nx", s.nx, "grid points in x (>= 2)");
-  app.add_option("--nv", s.nv, "grid points in v (>= 2)");
-  app.add_option("--phase", s.phase, "section phase Omega t mod 2 pi, radians");
-  app.add_option("--max-periods", s.max_periods, "periods after which an undecided point is undetermined");
-  app.add_option("--steps-per-period", s.steps_per_period, "fixed RK4 steps per forcing period");
-  app.add_option("--divergence-bound", s.divergence_bound, "|x| at a section crossing past which a point diverged");
-  app.add_option("--threads", s.threads, "OpenMP threads (0: all)");
+  cli::add_number(app, "--x-min", s.x_min, "box: smallest x");
+  cli::add_number(app, "--x-max", s.x_max, "box: largest x");
+  cli::add_number(app, "--v-min", s.v_min, "box: smallest v");
+  cli::add_number(app, "--v-max", s.v_max, "box: largest v");
+  cli::add_number(app, "--nx", s.nx, "grid points in x (>= 2)");
+  cli::add_number(app, "--nv", s.nv, "grid points in v (>= 2)");
+  cli::add_number(app, "--phase", s.phase, "section phase Omega t mod 2 pi, radians");
+  cli::add_number(app, "--max-periods", s.max_periods, "periods after which an undecided point is undetermined");
+  cli::add_number(app, "--steps-per-period", s.steps_per_period, "fixed RK4 steps per forcing period");
+  cli::add_number(app, "--divergence-bound", s.divergence_bound, "|x| at a section crossing past which a point diverged");
+  cli::add_number(app, "--threads", s.threads, "OpenMP threads (0: all)");
   app.add_option("--out-prefix", out_prefix, "writes PATH.npy (labels) and PATH.json (sidecar)");
   app.add_flag("!--no-progress", progress, "no progress line on stderr");
   app.set_version_flag("--version", std::string(version));
@@ -70,9 +70,9 @@ int run(int argc, char** argv) {
   }
   // Both outputs open before the run: an unwritable path fails now, and leaves nothing.
   const std::string npy_path = out_prefix + ".npy", json_path = out_prefix + ".json";
-  AtomicFile npy(npy_path), json(json_path);
-
+  check_outputs({npy_path, json_path}, {"--out-prefix's .npy", "--out-prefix's .json"}, cli::model_inputs(app));
   cli::catch_stop_signals();
+  AtomicFile npy(npy_path), json(json_path);
   Progress p;
   BasinResult<S> r;
   {

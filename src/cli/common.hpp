@@ -3,6 +3,7 @@
 // with its parameters as options, the frequency in Hz, parsing with one-line errors, and the
 // watcher that draws progress and turns a signal into a stop at the run's next safe point.
 #include "escapade/core/progress.hpp"
+#include "escapade/io/atomic_file.hpp"
 #include "escapade/io/records.hpp"
 #include "escapade/models/registry.hpp"
 
@@ -14,13 +15,61 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
+#include <type_traits>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
 namespace escapade::cli {
+
+// ---- numbers --------------------------------------------------------------------------------------
+
+// An integer written in decimal (no octal or hex prefix, no sign for a count), not empty.
+inline CLI::Validator decimal_integer(bool allow_sign) {
+  return CLI::Validator(
+      [allow_sign](std::string& s) -> std::string {
+        std::size_t i = (allow_sign && !s.empty() && (s[0] == '-' || s[0] == '+')) ? 1 : 0;
+        if (s.size() <= i) return "needs an integer, not '" + s + "'";
+        for (std::size_t k = i; k < s.size(); ++k)
+          if (s[k] < '0' || s[k] > '9')
+            return std::string("needs a decimal integer") + (allow_sign ? "" : " >= 0") + ", not '" + s + "'";
+        while (s.size() > i + 1 && s[i] == '0') s.erase(i, 1);  // 010 is ten, not eight
+        return "";
+      },
+      "INT");
+}
+
+// A finite real number, not empty.
+inline CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        if (s.empty()) return "needs a number, not an empty value";
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(s.c_str(), &end);
+        if (end == s.c_str() || *end != '\0') return "needs a number, not '" + s + "'";
+        if (!std::isfinite(v) || errno == ERANGE) return "needs a finite number, not '" + s + "'";
+        return "";
+      },
+      "NUMBER");
+}
+
+// An option holding a number, checked as above before CLI11 converts it.
+template <class T>
+CLI::Option* add_number(CLI::App& app, const std::string& name, T& value, const std::string& help) {
+  CLI::Option* o = app.add_option(name, value, help);
+  if constexpr (std::is_integral_v<T>) {
+    o->check(decimal_integer(std::is_signed_v<T>));
+  } else {
+    o->check(finite_number());
+  }
+  return o;
+}
 
 // ---- the model ----------------------------------------------------------------------------------
 
@@ -82,7 +131,7 @@ void add_model_options(CLI::App& app, S& model) {
          "JSON with the model (any escapade output, or sysid's); the options below override it");
   for (const Parameter<S>& p : S::parameters) {
     const std::string name = p.name;
-    app.add_option(name == "F" ? "-F,--forcing,--F" : "--" + name, model.*p.member, p.help);
+    add_number(app, name == "F" ? "-F,--forcing,--F" : "--" + name, model.*p.member, p.help);
   }
 }
 
@@ -98,6 +147,13 @@ std::string describe(const S& model) {
   return out;
 }
 
+// The files a run reads: the --model file when given (an output must not overwrite it).
+inline std::vector<std::string> model_inputs(const CLI::App& app) {
+  const CLI::Option* o = app.get_option_no_throw("--model");
+  if (!o || o->count() == 0) return {};
+  return {o->results().back()};
+}
+
 // --frequency-hz and --fn: when given, Omega = f / f_n (after parsing, see apply_frequency).
 struct Frequency {
   double hz = 0.0;
@@ -105,9 +161,9 @@ struct Frequency {
   CLI::Option* option = nullptr;
 };
 inline void add_frequency_options(CLI::App& app, Frequency& f) {
-  f.option = app.add_option("--frequency-hz", f.hz, "forcing frequency in Hz: Omega = f / fn (instead of --Omega)")
+  f.option = add_number(app, "--frequency-hz", f.hz, "forcing frequency in Hz: Omega = f / fn (instead of --Omega)")
                  ->excludes(app.get_option("--Omega"));
-  app.add_option("--fn", f.fn, "natural frequency in Hz (f = Omega fn)");
+  add_number(app, "--fn", f.fn, "natural frequency in Hz (f = Omega fn)");
 }
 template <class S>
 void apply_frequency(const Frequency& f, S& model) {
@@ -152,6 +208,17 @@ int main_for_system(int argc, char** argv, const char* name, Run&& run) {
 
 // ---- progress and signals -----------------------------------------------------------------------
 
+// For a command that cannot stop part-way: on INT, TERM or HUP, remove every output's temporary
+// and end with 128 + the signal's number (the default action, raised again).
+extern "C" inline void remove_temporaries_and_reraise(int s) {
+  remove_temporaries();
+  std::signal(s, SIG_DFL);
+  std::raise(s);
+}
+inline void remove_temporaries_on_signals() {
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remove_temporaries_and_reraise);
+}
+
 inline std::atomic<int>& caught_signal() {
   static std::atomic<int> signal{0};
   return signal;
@@ -159,7 +226,7 @@ inline std::atomic<int>& caught_signal() {
 extern "C" inline void remember_signal(int s) { caught_signal() = s; }
 
 // Interrupt, termination and hang-up stop a run at its next safe point; the command then writes
-// what was done and exits 128 + the signal's number.
+// what was done and exits 128 + the signal's number (stop_exit_code).
 inline void catch_stop_signals() {
   for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remember_signal);
 }
@@ -174,10 +241,12 @@ inline void draw_progress(double fraction, double seconds) {
 inline void clear_progress() { std::fprintf(stderr, "\r%80s\r", ""); }
 
 // Watches a run from its own thread: passes a caught signal on to the run (a handler may only set
-// a flag) and, on a terminal, redraws the progress line twice a second.
+// a flag), stops it for a checkpoint every `stop_every` seconds (0: never) and, on a terminal,
+// redraws the progress line twice a second.
 class Watcher {
  public:
-  Watcher(Progress& p, bool show) : p_(p), show_(show && ::isatty(STDERR_FILENO)), thread_([this] { loop(); }) {}
+  Watcher(Progress& p, bool show, double stop_every = 0.0)
+      : p_(p), show_(show && ::isatty(STDERR_FILENO)), stop_every_(stop_every), thread_([this] { loop(); }) {}
   Watcher(const Watcher&) = delete;
   Watcher& operator=(const Watcher&) = delete;
   ~Watcher() {
@@ -191,14 +260,16 @@ class Watcher {
   void loop() {
     const auto t0 = std::chrono::steady_clock::now();
     for (int tick = 1; !stop_; ++tick) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      if (caught_signal()) p_.cancel = true;
-      if (!show_ || tick % 5 != 0) continue;
-      draw_progress(p_.fraction(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (caught_signal() || (stop_every_ > 0.0 && elapsed >= stop_every_)) p_.cancel = true;
+      if (!show_ || tick % 25 != 0) continue;
+      draw_progress(p_.fraction(), elapsed);
     }
   }
   Progress& p_;
   const bool show_;
+  const double stop_every_;
   std::atomic<bool> stop_{false};
   std::thread thread_;  // last: it starts once the members it reads exist
 };

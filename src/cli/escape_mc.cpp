@@ -1,7 +1,7 @@
 // escape_mc: Monte Carlo escape times of a noisy periodically forced oscillator from one of its
-// two coexisting periodic attractors to the other. Defaults are the paper's (the Duffing model,
-// Omega = 0.9, sigma = 0.0045, 200 trials, 5000 periods, dt = 1e-4, start on the high-amplitude
-// attractor, explicit Euler-Maruyama).
+// two coexisting periodic attractors to the other. Defaults are the paper's study (the Duffing
+// model, Omega = 0.9, sigma = 0.0045, 200 trials, 5000 periods, start on the high-amplitude
+// attractor) with the validated large-step scheme; the paper's own is --scheme euler-maruyama --dt 1e-4.
 #include "common.hpp"
 #include "escapade/core/sde/schemes.hpp"
 #include "escapade/io/atomic_file.hpp"
@@ -12,6 +12,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -46,6 +48,8 @@ int run(int argc, char** argv) {
   StartAttractor start = StartAttractor::high;
   double capture_radius = 0.0, divergence_bound = 10.0, tail_start = -1.0;
   std::string csv_path = "escape_mc_trials.csv", json_path = "escape_mc_summary.json";
+  std::string checkpoint_path, resume_path;
+  double checkpoint_every = 300.0;
   bool progress = true;
   cli::Frequency frequency;
 
@@ -54,44 +58,95 @@ int run(int argc, char** argv) {
   app.option_defaults()->always_capture_default();
   cli::add_model_options(app, model);
   cli::add_frequency_options(app, frequency);
-  app.add_option("--sigma", settings.sigma, "noise intensity");
+  cli::add_number(app, "--sigma", settings.sigma, "noise intensity");
   app.add_option("--scheme", settings.scheme, "SDE scheme: " + scheme_names());
-  app.add_option("--trials", settings.trials, "number of trials");
-  app.add_option("--first-trial", settings.first_trial, "index of the first trial (to split a study over machines)");
-  app.add_option("--periods", settings.periods, "horizon in forcing periods");
-  app.add_option("--dt", settings.dt, "time step (rounded to a whole number of steps per period)");
-  app.add_option("--steps-per-period", settings.steps_per_period, "steps per forcing period (instead of --dt; 0: from --dt)");
-  app.add_option("--seed", settings.seed, "seed of the counter-based noise");
-  app.add_option("--threads", settings.threads, "OpenMP threads (0: all)");
+  cli::add_number(app, "--trials", settings.trials, "number of trials");
+  cli::add_number(app, "--first-trial", settings.first_trial, "index of the first trial (to split a study over machines)");
+  cli::add_number(app, "--periods", settings.periods, "horizon in forcing periods");
+  auto* steps = cli::add_number(app, "--steps-per-period", settings.steps_per_period, "steps per forcing period");
+  auto* dt = cli::add_number(app, "--dt", settings.dt, "time step instead, rounded to a whole number of steps per period "
+                                      "(the paper's: --scheme euler-maruyama --dt 1e-4)")
+      ->excludes(steps);
+  cli::add_number(app, "--seed", settings.seed, "seed of the counter-based noise");
+  cli::add_number(app, "--threads", settings.threads, "OpenMP threads (0: all)");
   std::map<std::string, StartAttractor> starts{{"high", StartAttractor::high}, {"low", StartAttractor::low}};
   app.add_option("--start", start, "start attractor")->transform(CLI::CheckedTransformer(starts, CLI::ignore_case));
-  app.add_option("--capture-radius", capture_radius, "radius of the destination's capture ball (0: the largest safe one)");
-  app.add_option("--divergence-bound", divergence_bound, "|x| at a section crossing past which a trial has diverged");
-  app.add_option("--tail-start", tail_start, "period from which the escape rate is fitted (-1: three relaxation times)");
+  cli::add_number(app, "--capture-radius", capture_radius, "radius of the destination's capture ball (0: the largest safe one)");
+  cli::add_number(app, "--divergence-bound", divergence_bound, "|x| at a section crossing past which a trial has diverged");
+  cli::add_number(app, "--tail-start", tail_start, "period from which the escape rate is fitted (-1: three relaxation times)");
   app.add_option("--csv", csv_path, "per-trial CSV output");
   app.add_option("--json", json_path, "JSON summary output");
+  app.add_option("--checkpoint", checkpoint_path, "checkpoint file (default: the --json path + .checkpoint)");
+  cli::add_number(app, "--checkpoint-every", checkpoint_every, "seconds between checkpoints (0: none)");
+  app.add_option("--resume", resume_path, "continue the run a checkpoint holds (the same settings)");
   app.add_flag("!--no-progress", progress, "no progress line on stderr");
   app.set_version_flag("--version", std::string(version));
   int exit_code = 0;
   if (!cli::parse(app, argc, argv, "escape_mc", exit_code)) return exit_code;
+  if (dt->count() > 0) settings.steps_per_period = 0;  // the grid is the step's
 
   cli::apply_frequency(frequency, model);
   validate(settings, model);
+  check_outputs({csv_path, json_path}, {"--csv", "--json"}, cli::model_inputs(app));
   const EscapeProblem<S> problem = make_escape_problem(model, start, capture_radius, divergence_bound);
   if (!problem.capture_check.safe)
     std::fprintf(stderr, "escape_mc: warning: capture radius %g is not safe: a sampled point ended %.3g from the destination\n",
                  problem.detector.destination.radius, problem.capture_check.worst_distance);
-  // Open both outputs before the long run: an unwritable path fails now, and leaves nothing.
+  if (checkpoint_path.empty()) checkpoint_path = json_path + ".checkpoint";
+  if (!(checkpoint_every >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
+  std::vector<std::string> inputs = cli::model_inputs(app);
+  if (!resume_path.empty()) inputs.push_back(resume_path);
+  check_outputs({csv_path, json_path}, {"--csv", "--json"}, inputs);
+  if (!resume_path.empty() && resume_path != checkpoint_path) check_outputs({checkpoint_path}, {"--checkpoint"}, inputs);
+
+  // The trials: all fresh, or where a checkpoint left them.
+  const nlohmann::json settings_record = run_settings(problem, settings, step_grid(settings, model), tail_start);
+  std::vector<TrialResult> finished;
+  std::vector<TrialStart> pending;
+  if (!resume_path.empty()) {
+    read_checkpoint(cli::read_json_file(resume_path, "--resume"), settings_record, resume_path, finished, pending);
+  } else {
+    for (std::uint32_t i = 0; i < settings.trials; ++i) pending.push_back(TrialStart{settings.first_trial + i, 0, {}});
+  }
+  // Open the outputs before the long run: an unwritable path fails now, and leaves nothing.
   AtomicFile csv(csv_path), json(json_path);
 
   cli::catch_stop_signals();
-  Progress p;
   const auto t0 = std::chrono::steady_clock::now();
   EnsembleRun result;
-  {
-    const cli::Watcher watcher(p, progress);
-    result = run_ensemble(problem, settings, &p);
+  result.grid = step_grid(settings, model);
+  // Runs until every trial is finished, stopping every checkpoint_every seconds to write where
+  // each stands (a stopped trial resumes bit for bit), and at a signal.
+  while (!pending.empty()) {
+    Progress p;
+    EnsembleRun part;
+    {
+      const cli::Watcher watcher(p, progress, checkpoint_every);
+      part = run_ensemble(problem, settings, &p, &pending);
+    }
+    pending.clear();
+    for (const TrialResult& r : part.trials) {
+      const bool stopped = r.outcome == Outcome::censored && r.periods < settings.periods;
+      if (stopped) {
+        pending.push_back(TrialStart{r.trial, r.periods, r.point});
+      } else {
+        finished.push_back(r);
+      }
+    }
+    if (!pending.empty() && (checkpoint_every > 0.0 || cli::caught_signal())) {
+      AtomicFile file(checkpoint_path);
+      file.stream() << checkpoint_json(settings_record, finished, pending).dump() << "\n";
+      file.commit();
+    }
+    if (cli::caught_signal()) break;
   }
+  // Every trial in its place: the finished ones, then (interrupted) the stopped ones censored where they stand.
+  result.cancelled = !pending.empty();
+  result.trials = finished;
+  for (const TrialStart& t : pending) result.trials.push_back(TrialResult{t.trial, Outcome::censored, t.periods, t.point});
+  std::sort(result.trials.begin(), result.trials.end(),
+            [](const TrialResult& a, const TrialResult& b) { return a.trial < b.trial; });
+  if (!result.cancelled && !checkpoint_path.empty()) std::remove(checkpoint_path.c_str());  // done: the outputs hold it all
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const nlohmann::json summary = ensemble_summary(problem, settings, result, tail_start, seconds);
@@ -121,6 +176,8 @@ int run(int argc, char** argv) {
               format_quantile(stats.upper_quartile).c_str());
   std::printf("escape rate %s\n", format_rate(stats.rate).c_str());
   std::printf("wrote %s and %s in %.1f s\n", csv_path.c_str(), json_path.c_str(), seconds);
+  if (result.cancelled) std::printf("the checkpoint %s holds the run: --resume %s continues it\n", checkpoint_path.c_str(),
+                                    checkpoint_path.c_str());
   return result.cancelled ? std::max(cli::stop_exit_code(), 130) : 0;
 }
 

@@ -28,11 +28,11 @@ int run(int argc, char** argv) {
   app.option_defaults()->always_capture_default();
   cli::add_model_options(app, model);
   app.add_option("--parameter", s.parameter, "the parameter to continue in (Omega, F, beta, ...)");
-  auto* lo = app.add_option("--omega-min,--lower", s.lower, "lower end of the parameter's range (the curve starts there)");
-  auto* hi = app.add_option("--omega-max,--upper", s.upper, "upper end of the parameter's range");
-  app.add_option("--fn", s.f_n, "natural frequency in Hz (f = Omega f_n)");
-  app.add_option("--max-step", s.max_step, "largest arclength step");
-  app.add_option("--steps-per-period", s.steps_per_period, "RK4 steps of the period map");
+  auto* lo = cli::add_number(app, "--omega-min,--lower", s.lower, "lower end of the parameter's range (the curve starts there)");
+  auto* hi = cli::add_number(app, "--omega-max,--upper", s.upper, "upper end of the parameter's range");
+  cli::add_number(app, "--fn", s.f_n, "natural frequency in Hz (f = Omega f_n)");
+  cli::add_number(app, "--max-step", s.max_step, "largest arclength step");
+  cli::add_number(app, "--steps-per-period", s.steps_per_period, "RK4 steps of the period map");
   app.add_option("--csv", csv_path, "one row per point of the curve");
   app.add_option("--json", json_path, "folds, period doublings and settings");
   app.set_version_flag("--version", std::string(version));
@@ -43,6 +43,8 @@ int run(int argc, char** argv) {
   if (s.steps_per_period < 16) throw std::invalid_argument("steps-per-period must be at least 16");
   if (!(s.f_n > 0.0) || !std::isfinite(s.f_n)) throw std::invalid_argument("--fn must be a positive number of Hz");
   validate_model(model);
+  check_outputs({csv_path, json_path}, {"--csv", "--json"}, cli::model_inputs(app));
+  cli::remove_temporaries_on_signals();
   AtomicFile csv(csv_path), json(json_path);
   const auto t0 = std::chrono::steady_clock::now();
   const FrequencyResponse<S> r = continue_frequency_response(model, s);
@@ -74,10 +76,22 @@ int run(int argc, char** argv) {
   }
   for (const SpecialPoint<S>& p : r.period_doublings) std::printf("period doubling at %s = %.10f\n", s.parameter.c_str(), p.value);
   if (r.period_doublings.empty()) std::printf("no period doubling in the range\n");
-  if (!r.complete)
-    std::fprintf(stderr, "frequency_response: warning: the curve did not leave the range within %d points; "
-                         "it may be closed or turn back and forth\n", s.max_points);
+  if (r.covered[0] < s.lower || r.covered[1] > s.upper)
+    std::printf("the curve was followed over %s in [%g, %g], past the range%s\n", s.parameter.c_str(), r.covered[0],
+                r.covered[1], r.cut_off ? "" : ", to where the response is single-valued");
   std::printf("wrote %s and %s\n", csv_path.c_str(), json_path.c_str());
+  if (r.cut_off) {
+    std::fprintf(stderr, "frequency_response: error: the response is not single-valued at the ends of the curve "
+                         "(%s in [%g, %g] was followed): other orbits there are not on it, and folds beyond it may be "
+                         "missing; widen --lower/--upper (--omega-min/--omega-max)\n",
+                 s.parameter.c_str(), r.covered[0], r.covered[1]);
+    return 3;
+  }
+  if (!r.complete) {
+    std::fprintf(stderr, "frequency_response: error: the curve did not leave the range within %d points; "
+                         "it may be closed or turn back and forth\n", s.max_points);
+    return 3;
+  }
   return 0;
 }
 

@@ -62,13 +62,13 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"high_to_low", "low_to_high", "both"}));
   app.add_option("--method", method, "shooting (the action plot), direct, or both (they must agree)")
       ->check(CLI::IsMember({"shooting", "direct", "both"}));
-  app.add_option("--curve", curve, "also both barriers at this many frequencies inside the bistable range (direct, unless --method shooting)");
+  cli::add_number(app, "--curve", curve, "also both barriers at this many frequencies inside the bistable range (direct, unless --method shooting)");
   app.add_option("--mc-summary", mc_summaries, "escape_mc JSON summaries at several sigma of this model: the fit of "
                                                "log lambda against 1/sigma^2 beside the minimum-action barrier");
   app.add_option("--out", out, "output prefix: PREFIX.json, PREFIX_path_<direction>_<method>.csv, PREFIX_curve.csv");
-  app.add_option("--steps-per-period", s.action_plot.steps_per_period, "RK4 steps of the characteristics");
-  app.add_option("--launch-level", s.action_plot.launch_level, "quadratic quasipotential of the launch points");
-  app.add_option("--grid", s.minimum_action.steps_per_period, "direct method's finest grid points per period");
+  cli::add_number(app, "--steps-per-period", s.action_plot.steps_per_period, "RK4 steps of the characteristics");
+  cli::add_number(app, "--launch-level", s.action_plot.launch_level, "quadratic quasipotential of the launch points");
+  cli::add_number(app, "--grid", s.minimum_action.steps_per_period, "direct method's finest grid points per period");
   app.add_flag("!--no-progress", progress, "no progress line on stderr");
   app.set_version_flag("--version", std::string(version));
   int exit_code = 0;
@@ -91,6 +91,22 @@ int run(int argc, char** argv) {
     mc_rates.push_back(m.rate);
   }
   const BarrierFit fit = mc_summaries.empty() ? BarrierFit{} : fit_barrier(mc_sigma, mc_rates);
+  {
+    std::vector<std::string> outputs = {out + ".json"}, labels = {"--out's .json"};
+    for (const char* d : {"high_to_low", "low_to_high"})
+      for (const char* m : {"shooting", "direct"}) {
+        outputs.push_back(out + "_path_" + d + "_" + m + ".csv");
+        labels.push_back("--out's path CSV");
+      }
+    if (curve > 0) {
+      outputs.push_back(out + "_curve.csv");
+      labels.push_back("--out's curve CSV");
+    }
+    std::vector<std::string> inputs = mc_summaries;
+    for (const std::string& m : cli::model_inputs(app)) inputs.push_back(m);
+    check_outputs(outputs, labels, inputs);
+  }
+  cli::remove_temporaries_on_signals();
   AtomicFile json(out + ".json");
   nlohmann::json summary = {{"version", version}, {"model", to_json(model)}, {"settings", to_json(s)}};
   std::printf("quasipotential %s: %s\n", version, cli::describe(model).c_str());

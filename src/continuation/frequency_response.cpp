@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <limits>
 #include <stdexcept>
 
 namespace escapade {
@@ -172,7 +173,9 @@ void name_branches(FrequencyResponse<S>& r, const std::vector<std::size_t>& fold
   if (segments == 1) {
     names[0] = "single";
   } else if (segments == 3) {
-    const bool first_high = r.points.front().orbit.amplitude > r.points.back().orbit.amplitude;
+    // The outer segment that ends at the fold of larger amplitude is the high branch (the first
+    // one for a hardening response followed upwards, the last for a softening one).
+    const bool first_high = r.folds[0].orbit.amplitude > r.folds[1].orbit.amplitude;
     names = {first_high ? "high" : "low", "saddle", first_high ? "low" : "high"};
     if (omega) {
       r.folds[0].name = first_high ? "jump-down" : "jump-up";
@@ -201,11 +204,24 @@ FrequencyResponse<S> continue_frequency_response(const S& model, const Continuat
     throw std::invalid_argument("continuation steps must be positive with min_step <= max_step");
   if (s.steps_per_period < 4) throw std::invalid_argument("steps per period must be >= 4");
   if (s.max_points < 2) throw std::invalid_argument("max points must be >= 2");
-  FrequencyResponse<S> r{model, s, {}, {}, {}, 0, false};
+  FrequencyResponse<S> r{model, s, {}, {}, {}, 0, false, false, {s.lower, s.upper}};
   const PeriodMapOnCurve<S> map(model, s.parameter, s.steps_per_period, r.period_map_evaluations);
+  const ShootingOptions shooting{s.steps_per_period, 40, s.tolerance};
+  auto orbits_at_value = [&](double p) { return find_period_one_orbits(map.model_at(p), shooting); };
+  // How far past the range the curve may be followed to find the response single-valued: the
+  // range's width again on either side (Omega stays above a tenth of the lower end).
+  const double width = s.upper - s.lower;
+  const double floor = omega ? 0.1 * s.lower : s.lower - width, ceiling = s.upper + width;
 
-  const S start_model = map.model_at(s.lower);
-  const auto start_orbits = find_period_one_orbits(start_model, {s.steps_per_period, 40, s.tolerance});
+  // Single-valued at the curve's point u: no orbit there besides the curve's own (the orbit
+  // search may miss a large-amplitude one, so the curve's point counts as found).
+  auto single_valued = [&](const Vec<S>& at) {
+    for (const auto& o : orbits_at_value(at[n]))
+      if ((o.y0 - typename S::State(at.template head<n>())).norm() > 1e-6 * (1.0 + o.y0.norm())) return false;
+    return true;
+  };
+
+  const std::vector<PeriodicOrbit<S>> start_orbits = orbits_at_value(s.lower);
   if (start_orbits.empty())
     throw std::runtime_error("no period-1 orbit found at " + s.parameter + " = " + std::to_string(s.lower) +
                              ", the start of the continuation");
@@ -213,17 +229,63 @@ FrequencyResponse<S> continue_frequency_response(const S& model, const Continuat
   u << start_orbits.front().y0, s.lower;
   Evaluation<S> e = map.at(u);
   Vec<S> t = tangent<S>(e.jacobian, Vec<S>::Unit(n));
+  // Where `lower` has several orbits, the curve through the lowest one is first followed down to
+  // where the response is single-valued, and the whole curve is taken from there upwards. Where
+  // it stays multi-valued (a symmetric double well has an orbit in each well everywhere), the
+  // start stays at `lower` and the result says the range cut the curve off.
+  bool lower_cut = false;
+  if (start_orbits.size() > 1) {
+    Vec<S> d = u, td = tangent<S>(e.jacobian, Vec<S>(-Vec<S>::Unit(n)));
+    std::optional<Evaluation<S>> found;
+    double h = s.initial_step, last = s.lower;
+    for (int k = 0; k < s.max_points / 4 && h >= s.min_step;) {
+      int iterations = 0;
+      const auto next = correct(map, Vec<S>(d + h * td), td, s.tolerance, iterations);
+      if (!next) {
+        h *= 0.5;
+        continue;
+      }
+      ++k;
+      td = tangent<S>(next->jacobian, td);
+      d = next->u;
+      if (d[n] > s.upper + width || d[n] < floor) break;
+      if (d[n] < s.lower && std::fabs(d[n] - last) >= 0.02 * width) {
+        last = d[n];
+        if (single_valued(d)) {
+          found = next;
+          break;
+        }
+      }
+      h = iterations <= 2 ? std::min(1.5 * h, s.max_step) : iterations >= 5 ? std::max(0.7 * h, s.min_step) : h;
+    }
+    if (found) {
+      u = found->u;
+      e = *found;
+      t = -td;
+    } else {
+      lower_cut = true;
+    }
+  }
+  const double start = u[n];
+  r.covered[0] = r.covered[1] = start;
   r.points.push_back({u[n], orbit_from_flow<S>(typename S::State(u.template head<n>()), e.flow), ""});
 
   std::vector<std::size_t> fold_index;
   double h = s.initial_step;
+  double last_check = std::numeric_limits<double>::quiet_NaN();  // the value past the range last checked
+  bool entered = start >= s.lower;  // the curve has been inside [lower, upper]
   while (int(r.points.size()) < s.max_points) {
     int iterations = 0;
     const auto next = correct(map, Vec<S>(u + h * t), t, s.tolerance, iterations);
     if (!next) {
       h *= 0.5;
-      if (h < s.min_step)
+      if (h < s.min_step) {
+        if (entered && (u[n] > s.upper || u[n] < s.lower)) {
+          r.cut_off = true;  // past the range (a branch running into the escape): say so, keep the rest
+          break;
+        }
         throw std::runtime_error("continuation stalled at " + s.parameter + " = " + std::to_string(u[n]));
+      }
       continue;
     }
     const Vec<S> t_next = tangent<S>(next->jacobian, t);
@@ -251,12 +313,37 @@ FrequencyResponse<S> continue_frequency_response(const S& model, const Continuat
     u = u_next;
     t = t_next;
     e = *next;
-    if (u[n] > s.upper || u[n] < s.lower) {
-      r.complete = true;
+    const bool outside = u[n] > s.upper || u[n] < s.lower;
+    if (!outside) entered = true;
+    if (!entered && (u[n] > ceiling || u[n] < floor)) {
+      r.cut_off = true;  // from a start below the range, the curve ran away from it
       break;
     }
+    if (entered && outside) {
+      // Past the range: done where this is the only orbit; else follow the curve on (it turns
+      // back at a fold out there), checking again a fiftieth of the range further on.
+      if (std::fabs(u[n] - last_check) >= 0.02 * width || last_check != last_check) {
+        last_check = u[n];
+        if (single_valued(u)) {
+          r.complete = true;
+          break;
+        }
+      }
+      if (u[n] > ceiling || u[n] < floor) {
+        r.cut_off = true;
+        break;
+      }
+    } else {
+      last_check = std::numeric_limits<double>::quiet_NaN();
+    }
+    r.covered[0] = std::min(r.covered[0], u[n]);
+    r.covered[1] = std::max(r.covered[1], u[n]);
     r.points.push_back({u[n], orbit_from_flow<S>(typename S::State(u.template head<n>()), e.flow), ""});
     h = iterations <= 2 ? std::min(1.5 * h, s.max_step) : iterations >= 5 ? std::max(0.7 * h, s.min_step) : h;
+  }
+  if (lower_cut) {
+    r.cut_off = true;
+    r.complete = false;
   }
   name_branches(r, fold_index);
   return r;

@@ -24,8 +24,8 @@ void validate(const EnsembleSettings& s, const S& model) {
     throw std::invalid_argument("trial indices must fit in 32 bits");
   if (s.threads < 0 || s.threads > max_threads)
     throw std::invalid_argument("threads must be in 0 .. " + std::to_string(max_threads) + " (0: all)");
-  if (s.steps_per_period < 0 || s.steps_per_period > (std::int64_t(1) << 31))
-    throw std::invalid_argument("steps per period must be in 1 .. 2^31 (0: from dt)");
+  if (s.dt == 0.0 && (s.steps_per_period < 1 || s.steps_per_period > (std::int64_t(1) << 31)))
+    throw std::invalid_argument("steps per period must be in 1 .. 2^31");
   check_scheme(s.scheme);
   const StepGrid grid = step_grid(s, model);  // throws on dt outside (0, T]
   // The scheme itself: a splitting refuses a system without the structure it needs.
@@ -51,36 +51,67 @@ void with_stepper(const S& model, const StepGrid& grid, const EnsembleSettings& 
   });
 }
 
+// One thread's lockstep block of trials: the Monte Carlo's hot loop, as a kernel (ESCAPADE_KERNEL).
+template <class Stepper, class Detector, class State, class Next, class Report, class Observe>
+ESCAPADE_KERNEL void lane_worker(const Stepper& stepper, const Detector& detector, const State& start, std::uint64_t seed,
+                                 std::int64_t horizon, Next& next, Report& report, Observe& observe) {
+  run_trials<Stepper, lanes>(stepper, detector, start, seed, horizon, next, report, observe);
+}
+
 }  // namespace
 
 template <class S>
-EnsembleRun run_ensemble(const EscapeProblem<S>& problem, const EnsembleSettings& s, Progress* progress) {
+EnsembleRun run_ensemble(const EscapeProblem<S>& problem, const EnsembleSettings& s, Progress* progress,
+                         const std::vector<TrialStart>* work) {
   validate(s, problem.model);
   EnsembleRun run;
   run.grid = step_grid(s, problem.model);
-  run.trials.resize(s.trials);
-  for (std::uint32_t i = 0; i < s.trials; ++i) run.trials[i] = TrialResult{s.first_trial + i, Outcome::censored, 0, {}};
-  if (progress) progress->total = std::int64_t(s.trials) * s.periods;
+  std::vector<TrialStart> fresh;
+  if (!work) {
+    fresh.resize(s.trials);
+    for (std::uint32_t i = 0; i < s.trials; ++i) fresh[i].trial = s.first_trial + i;
+    work = &fresh;
+  }
+  const std::size_t count = work->size();
+  std::vector<std::size_t> slot_of;  // the work item of each trial index, for the reports
+  std::uint32_t lowest = ~0u, highest = 0;
+  for (const TrialStart& w : *work) {
+    if (w.periods < 0 || w.periods >= s.periods)
+      throw std::invalid_argument("a resumed trial must have run fewer periods than the horizon");
+    lowest = std::min(lowest, w.trial);
+    highest = std::max(highest, w.trial);
+  }
+  if (count > 0) {
+    slot_of.assign(std::size_t(highest - lowest) + 1, count);
+    for (std::size_t i = 0; i < count; ++i) slot_of[(*work)[i].trial - lowest] = i;
+  }
+  run.trials.resize(count);
+  std::int64_t total = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    run.trials[i] = TrialResult{(*work)[i].trial, Outcome::censored, (*work)[i].periods, (*work)[i].point};
+    total += s.periods - (*work)[i].periods;
+  }
+  if (progress) progress->total = total;
   std::atomic<std::uint64_t> next{0};
   std::atomic<bool> cancelled{false};
   // No more threads than blocks of lanes: an idle thread would only hold a block.
   const int available = s.threads > 0 ? s.threads : omp_get_max_threads();
-  const int threads = int(std::max<std::uint64_t>(1, std::min<std::uint64_t>(available, (s.trials + lanes - 1) / lanes)));
+  const int threads = int(std::max<std::uint64_t>(1, std::min<std::uint64_t>(available, (count + lanes - 1) / lanes)));
 
   with_stepper(problem.model, run.grid, s, [&](const auto& stepper) {
-    using Stepper = std::decay_t<decltype(stepper)>;
     // Each thread runs one block whose lanes draw the next trial as they free up; a trial's result
     // goes to its own slot, whoever ran it.
 #pragma omp parallel num_threads(threads)
     {
-      auto next_trial = [&](std::uint32_t& t) {
+      auto next_trial = [&](TrialStart& t) {
         if (cancelled) return false;
         const std::uint64_t i = next++;
-        t = s.first_trial + std::uint32_t(i);
-        return i < s.trials;
+        if (i >= count) return false;
+        t = (*work)[i];
+        return true;
       };
       auto report = [&](const TrialResult& r) {
-        run.trials[r.trial - s.first_trial] = r;
+        run.trials[slot_of[r.trial - lowest]] = r;
         if (progress) progress->add(s.periods - r.periods);  // the rest of its horizon needs no work
       };
       auto observe = [&](const auto& /*block*/, const bool(&active)[lanes]) {
@@ -91,8 +122,7 @@ EnsembleRun run_ensemble(const EscapeProblem<S>& problem, const EnsembleSettings
         if (progress->cancelled()) cancelled = true;
         return !cancelled;
       };
-      run_trials<Stepper, lanes>(stepper, problem.detector, problem.start_orbit().y0, s.seed, s.periods, next_trial,
-                                 report, observe);
+      lane_worker(stepper, problem.detector, problem.start_orbit().y0, s.seed, s.periods, next_trial, report, observe);
     }
   });
   run.cancelled = cancelled;
@@ -106,8 +136,8 @@ TrialReplay<S> replay_trial(const EscapeProblem<S>& problem, const EnsembleSetti
   with_stepper(problem.model, step_grid(s, problem.model), s, [&](const auto& stepper) {
     using Stepper = std::decay_t<decltype(stepper)>;
     bool taken = false;
-    auto only_this = [&](std::uint32_t& t) {
-      t = trial;
+    auto only_this = [&](TrialStart& t) {
+      t = TrialStart{trial, 0, {}};
       return !std::exchange(taken, true);
     };
     auto keep = [&](const TrialResult& r) { replay.result = r; };
@@ -126,7 +156,8 @@ TrialReplay<S> replay_trial(const EscapeProblem<S>& problem, const EnsembleSetti
 
 #define ESCAPADE_INSTANTIATE(M)                                                                   \
   template void validate<M>(const EnsembleSettings&, const M&);                                  \
-  template EnsembleRun run_ensemble<M>(const EscapeProblem<M>&, const EnsembleSettings&, Progress*); \
+  template EnsembleRun run_ensemble<M>(const EscapeProblem<M>&, const EnsembleSettings&, Progress*,               \
+                                       const std::vector<TrialStart>*);                                         \
   template TrialReplay<M> replay_trial<M>(const EscapeProblem<M>&, const EnsembleSettings&, std::uint32_t);
 ESCAPADE_MODELS(ESCAPADE_INSTANTIATE)
 #undef ESCAPADE_INSTANTIATE

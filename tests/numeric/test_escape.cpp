@@ -124,6 +124,7 @@ TEST_CASE("Median escape at sigma = 0.008 agrees with an independent implementat
   s.sigma = 0.008;
   s.trials = 400;
   s.periods = 2000;
+  s.scheme = "euler-maruyama";  // the reference's scheme and step
   s.dt = 1e-4;
   s.seed = 8;
   const EnsembleRun run = run_ensemble(p, s);

@@ -61,7 +61,7 @@ def test_settings_carry_parameters_seed_scheme_and_version(run):
     s = run["settings"]
     assert s["sigma"] == 0.012 and s["trials"] == 48 and s["periods"] == 150 and s["seed"] == 7
     assert s["model"] == dict(kind="duffing", eta=0.009, alpha=1.0, beta=-0.48, F=0.007, Omega=0.9, gamma=0.0, delta=0.0)
-    assert s["scheme"] == "euler-maruyama" and s["version"] == escapade.__version__
+    assert s["scheme"] == "ou-strang" and s["version"] == escapade.__version__  # the default scheme
     assert s["steps_per_period"] == round(escapade.Duffing().period / 1e-3)
     # The record's model builds the model again.
     assert escapade.Duffing(**s["model"]) == escapade.Duffing()

@@ -86,7 +86,8 @@ def test_escape_periods_agree_with_a_plain_numpy_euler_maruyama(paper_model):
     """The same noise (escapade.normals) stepped by an independent numpy implementation must give the
     same escape periods: rounding differences can only move a trial that sits on the capture boundary."""
     sigma, dt, seed, trials, horizon = 0.018, 1e-3, 11, 32, 60
-    run = escapade.run_ensemble(paper_model, sigma=sigma, trials=trials, periods=horizon, dt=dt, seed=seed)
+    run = escapade.run_ensemble(paper_model, sigma=sigma, trials=trials, periods=horizon, dt=dt, seed=seed,
+                                scheme="euler-maruyama")
     problem = run["problem"]
     n, dt_eff = run["settings"]["steps_per_period"], run["settings"]["dt_eff"]
     assert dt_eff == pytest.approx(paper_model.period / round(paper_model.period / dt), rel=1e-15)

@@ -58,7 +58,7 @@ def test_outputs_carry_their_settings_and_agree_with_the_binding(escape_mc, tmp_
     summary = json.loads((tmp_path / "summary.json").read_text())
     settings = summary["settings"]
     assert settings["seed"] == 4 and settings["version"] == escapade.__version__
-    assert settings["scheme"] == "euler-maruyama" and settings["sigma"] == 0.018
+    assert settings["scheme"] == "ou-strang" and settings["sigma"] == 0.018  # the default scheme, at --dt's grid
     assert settings["dt_eff"] == pytest.approx(settings["period"] / settings["steps_per_period"], rel=1e-15)
     stats = summary["statistics"]
     assert stats["escaped"] + stats["censored"] + stats["diverged"] == 20
@@ -77,7 +77,7 @@ def test_outputs_carry_their_settings_and_agree_with_the_binding(escape_mc, tmp_
 
 def test_interrupt_writes_what_was_done(escape_mc, tmp_path):
     p = subprocess.Popen([escape_mc, f"--csv={tmp_path / 'trials.csv'}", f"--json={tmp_path / 'summary.json'}",
-                          "--sigma", "0.001", "--trials", "16", "--periods", "100000", "--no-progress"],
+                          "--sigma", "0.001", "--trials", "16", "--periods", "100000000", "--no-progress"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     time.sleep(3.0)
     p.send_signal(signal.SIGINT)
@@ -88,4 +88,4 @@ def test_interrupt_writes_what_was_done(escape_mc, tmp_path):
     assert 0 < summary["statistics"]["censored"] == 16
     periods = [int(line.split(",")[2]) for line in (tmp_path / "trials.csv").read_text().splitlines()
                if line and line[0].isdigit()]
-    assert len(periods) == 16 and 0 < max(periods) < 100000  # censored where they stopped
+    assert len(periods) == 16 and 0 < max(periods) < 100000000  # censored where they stopped

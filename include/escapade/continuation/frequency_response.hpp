@@ -48,13 +48,20 @@ struct FrequencyResponse {
   std::vector<SpecialPoint<S>> period_doublings;
   int period_map_evaluations = 0;
   // False when the curve did not leave [lower, upper] within max_points (a closed curve, or one
-  // that turns back and forth): the points are then not the whole response.
+  // that turns back and forth), or left it where the response is not single-valued and could not
+  // be followed further (cut_off): the points are then not the whole response.
   bool complete = false;
+  // The curve is followed past the range while the response there has more than one orbit (a
+  // hardening beam's upper branch leaves [0.75, 1.05] before its fold): [covered[0], covered[1]]
+  // is the parameter range the points span, wider than [lower, upper] when that was needed.
+  bool cut_off = false;
+  double covered[2] = {0.0, 0.0};
 };
 
-// Starts from the lowest-amplitude orbit at `lower`. Throws std::invalid_argument on bad settings
-// and std::runtime_error when no orbit is found there or the continuation cannot proceed (the
-// step falls below min_step).
+// Starts from the lowest-amplitude orbit at `lower` (or below it, where the response is
+// single-valued), and ends past `upper` or `lower` where the response is single-valued again.
+// Throws std::invalid_argument on bad settings and std::runtime_error when no orbit is found at the
+// start or the continuation cannot proceed (the step falls below min_step).
 template <class S>
 FrequencyResponse<S> continue_frequency_response(const S& model, const ContinuationSettings& settings = {});
 

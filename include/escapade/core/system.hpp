@@ -47,6 +47,16 @@
 #include <utility>
 #include <vector>
 
+// The hot kernels (the Monte Carlo's lanes, the basins' lanes): every call inside inlined, and in a
+// portable x86-64 build compiled for the baseline, AVX2+FMA and AVX-512 with the one the CPU runs
+// chosen when the library loads (GCC's function multi-versioning). Their arithmetic is the same in
+// every version (the fused multiply-adds are written out), so the results are too.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) && !defined(__AVX512F__)
+#define ESCAPADE_KERNEL __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"), flatten))
+#else
+#define ESCAPADE_KERNEL __attribute__((flatten))
+#endif
+
 namespace escapade {
 
 inline constexpr double pi = 3.14159265358979323846;

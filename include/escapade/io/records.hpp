@@ -83,6 +83,16 @@ nlohmann::json ensemble_summary(const EscapeProblem<S>& problem, const EnsembleS
 template <class S>
 Table trials_table(const std::vector<TrialResult>& trials);
 
+// A checkpoint of a long run: its settings (a resume must match them, version included), the
+// trials finished, and where each of the others stands (fresh, or stopped at a section crossing
+// with its periods and state, to be resumed bit for bit).
+nlohmann::json checkpoint_json(const nlohmann::json& settings, const std::vector<TrialResult>& finished,
+                               const std::vector<TrialStart>& pending);
+// Reads one back; std::invalid_argument naming `source` when it is not a checkpoint or was made
+// with other settings or another version (the difference named).
+void read_checkpoint(const nlohmann::json& checkpoint, const nlohmann::json& settings, const std::string& source,
+                     std::vector<TrialResult>& finished, std::vector<TrialStart>& pending);
+
 // ---- frequency response -------------------------------------------------------------------------
 
 // The response: settings, the folds as jump-up and jump-down values (and Hz for Omega), period

@@ -12,11 +12,13 @@
 
 namespace escapade {
 
+// The default scheme and step are the validated large-step choice (README: "Large steps");
+// the paper's explicit scheme is scheme = "euler-maruyama" with dt = 1e-4.
 struct EnsembleSettings {
   double sigma = 0.0045;
-  double dt = 1e-4;               // requested; the run uses dt_eff = T / round(T / dt)
-  std::int64_t steps_per_period = 0;  // > 0: this many steps per period instead of dt
-  std::string scheme = "euler-maruyama";
+  std::int64_t steps_per_period = 128;  // whole steps per forcing period
+  double dt = 0.0;                // > 0: instead, dt_eff = T / round(T / dt)
+  std::string scheme = "ou-strang";
   std::int64_t periods = 5000;    // horizon
   std::uint32_t trials = 200;
   std::uint32_t first_trial = 0;  // trials first_trial .. first_trial + trials - 1 (split a study over nodes)
@@ -39,18 +41,20 @@ inline constexpr int max_threads = 4096;
 template <class S>
 void validate(const EnsembleSettings& settings, const S& model);
 
-// The run's step grid: steps_per_period when given, else dt_eff = T / round(T / dt).
+// The run's step grid: dt_eff = T / round(T / dt) when dt is given, else steps_per_period.
 template <class S>
 StepGrid step_grid(const EnsembleSettings& settings, const S& model) {
-  if (settings.steps_per_period > 0)
-    return StepGrid{settings.steps_per_period, period(model) / double(settings.steps_per_period)};
-  return StepGrid::for_model(model, settings.dt);
+  if (settings.dt != 0.0) return StepGrid::for_model(model, settings.dt);
+  return StepGrid{settings.steps_per_period, period(model) / double(settings.steps_per_period)};
 }
 
 // `progress` counts trial-periods (total = trials x periods) and stops the run at the next
 // section crossing when cancelled (the trials still running are then censored where they are).
+// With `work`, the run takes those trials (fresh or resumed from a checkpoint, see TrialStart)
+// instead of first_trial .. first_trial + trials - 1, and run.trials follows its order.
 template <class S>
-EnsembleRun run_ensemble(const EscapeProblem<S>& problem, const EnsembleSettings& settings, Progress* progress = nullptr);
+EnsembleRun run_ensemble(const EscapeProblem<S>& problem, const EnsembleSettings& settings, Progress* progress = nullptr,
+                         const std::vector<TrialStart>* work = nullptr);
 
 // One trial alone, with its section point after every period (the paper's single-trial figure).
 template <class S>

@@ -25,6 +25,15 @@ struct TrialResult {
   SectionPoint point;
 };
 
+// Where a trial starts: fresh (period 0, the start attractor's point), or resumed from a checkpoint
+// at the section crossing where it stopped, with the periods it had run and its state there. The
+// noise is keyed by (trial, period), so a resumed trial continues bit for bit as if never stopped.
+struct TrialStart {
+  std::uint32_t trial = 0;
+  std::int64_t periods = 0;
+  SectionPoint point;  // empty: the start attractor's point
+};
+
 // Called at every section crossing with the block and which lanes hold a running trial;
 // returning false stops the run (cancellation).
 struct NoObserver {
@@ -34,9 +43,10 @@ struct NoObserver {
   }
 };
 
-// next_trial(t) sets t to the next trial to run and returns true, or returns false when none is
-// left; report(result) receives each trial as it ends. On cancellation the running trials are
-// reported censored where they stopped.
+// next_trial(start) sets start to the next trial to run (a TrialStart) and returns true, or returns
+// false when none is left; report(result) receives each trial as it ends. On cancellation the
+// running trials are reported censored where they stopped (their state and period there are a
+// TrialStart that resumes them).
 // The detector is any with the stepper's state (an EscapeDetector of the model the stepper's
 // lanes specialise).
 template <class Stepper, int Lanes, class Detector, class NextTrial, class Report, class Observer = NoObserver>
@@ -50,9 +60,11 @@ void run_trials(const Stepper& stepper, const Detector& detector, const typename
   bool active[Lanes];
   int running = 0;
   auto take = [&](int l) {
-    std::uint32_t t = 0;
+    TrialStart t;
     active[l] = next_trial(t);
-    block.start(l, t, active[l] ? start : State(State::Zero()));  // an idle lane steps from rest, finite
+    State y = State::Zero();  // an idle lane steps from rest, finite
+    if (active[l]) y = t.point.size() == S::dim ? State(t.point) : start;
+    block.start(l, t.trial, y, active[l] ? std::uint32_t(t.periods) : 0u);
     last[l] = block.state(l);
     running += active[l];
   };

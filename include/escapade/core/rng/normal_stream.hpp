@@ -14,8 +14,12 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__AVX512F__)
+// The AVX-512 rounds are compiled whatever the build's instruction set (x86-64 with GCC or Clang)
+// and chosen at run time when the CPU has AVX-512, so a portable build keeps the speed.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define ESCAPADE_X86_DISPATCH 1
 #include <immintrin.h>
+#define ESCAPADE_AVX512 __attribute__((target("avx512f")))
 #endif
 
 namespace escapade {
@@ -129,7 +133,7 @@ inline r123::Philox4x32::ctr_type philox_block(std::uint64_t seed, std::uint32_t
   return r123::Philox4x32()(ctr, key);
 }
 
-#if defined(__AVX512F__)
+#if defined(ESCAPADE_X86_DISPATCH)
 // GCC 12 warns about its own intrinsics' undefined pass-through operands; nothing here is uninitialised.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
@@ -138,7 +142,7 @@ inline r123::Philox4x32::ctr_type philox_block(std::uint64_t seed, std::uint32_t
 // 32x32->64 products into 64-bit multiplies, three times slower than the even/odd vpmuludq pairs
 // written here; independent chains hide the multiply latency of a round.
 template <int Chains>
-inline void philox4x32_10_x16(__m512i (&c)[Chains][4], __m512i k0, __m512i k1) {
+ESCAPADE_AVX512 inline void philox4x32_10_x16(__m512i (&c)[Chains][4], __m512i k0, __m512i k1) {
   const __m512i m0 = _mm512_set1_epi32(int(0xD2511F53u)), m1 = _mm512_set1_epi32(int(0xCD9E8D57u));
   const __m512i w0 = _mm512_set1_epi32(int(0x9E3779B9u)), w1 = _mm512_set1_epi32(int(0xBB67AE85u));
   constexpr __mmask16 odd = 0xAAAA;
@@ -163,15 +167,13 @@ inline void philox4x32_10_x16(__m512i (&c)[Chains][4], __m512i k0, __m512i k1) {
     }
   }
 }
-#endif
 
-// The four Philox words of `Groups` consecutive groups of each lane's period: words[group][k][lane].
+// The AVX-512 words of Lanes (a multiple of 16) lanes, as philox_words gives them.
 template <int Lanes, int Groups>
-inline void philox_words(std::uint64_t seed, const std::uint32_t (&trial)[Lanes], const std::uint32_t (&period)[Lanes],
-                         Stream stream, std::uint32_t first_group, std::uint32_t (&words)[Groups][4][Lanes]) {
-  const std::uint32_t seed_lo = std::uint32_t(seed), seed_hi = std::uint32_t(seed >> 32);
-#if defined(__AVX512F__)
-  if constexpr (Lanes % 16 == 0) {
+ESCAPADE_AVX512 inline void philox_words_avx512(std::uint32_t seed_lo, std::uint32_t seed_hi,
+                                                 const std::uint32_t (&trial)[Lanes], const std::uint32_t (&period)[Lanes],
+                                                 Stream stream, std::uint32_t first_group,
+                                                 std::uint32_t (&words)[Groups][4][Lanes]) {
     for (int l = 0; l < Lanes; l += 16) {
       __m512i c[Groups][4];
       for (int g = 0; g < Groups; ++g) {
@@ -184,7 +186,30 @@ inline void philox_words(std::uint64_t seed, const std::uint32_t (&trial)[Lanes]
       for (int g = 0; g < Groups; ++g)
         for (int k = 0; k < 4; ++k) _mm512_storeu_si512(words[g][k] + l, c[g][k]);
     }
-    return;
+}
+
+// Whether this CPU runs AVX-512 (asked once).
+inline bool cpu_has_avx512() {
+#if defined(__AVX512F__)
+  return true;
+#else
+  static const bool has = __builtin_cpu_supports("avx512f");
+  return has;
+#endif
+}
+#endif
+
+// The four Philox words of `Groups` consecutive groups of each lane's period: words[group][k][lane].
+template <int Lanes, int Groups>
+inline void philox_words(std::uint64_t seed, const std::uint32_t (&trial)[Lanes], const std::uint32_t (&period)[Lanes],
+                         Stream stream, std::uint32_t first_group, std::uint32_t (&words)[Groups][4][Lanes]) {
+  const std::uint32_t seed_lo = std::uint32_t(seed), seed_hi = std::uint32_t(seed >> 32);
+#if defined(ESCAPADE_X86_DISPATCH)
+  if constexpr (Lanes % 16 == 0) {
+    if (cpu_has_avx512()) {
+      philox_words_avx512<Lanes, Groups>(seed_lo, seed_hi, trial, period, stream, first_group, words);
+      return;
+    }
   }
 #endif
   for (int g = 0; g < Groups; ++g)
@@ -243,6 +268,6 @@ inline void normals_for_trial(std::uint64_t seed, std::uint32_t trial, Stream st
 
 }  // namespace escapade
 
-#if defined(__AVX512F__)
+#if defined(ESCAPADE_X86_DISPATCH)
 #pragma GCC diagnostic pop
 #endif

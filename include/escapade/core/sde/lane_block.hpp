@@ -23,10 +23,11 @@ class LaneBlock {
     for (int l = 0; l < Lanes; ++l) start(l, 0, State::Zero());
   }
 
-  // Starts `trial` in lane l from y; only at a section crossing, where every trial's period begins.
-  void start(int l, std::uint32_t trial, const State& y) {
+  // Starts `trial` in lane l from y, `period` periods into it (0: fresh); only at a section
+  // crossing, where every trial's period begins.
+  void start(int l, std::uint32_t trial, const State& y, std::uint32_t period = 0) {
     trial_[l] = trial;
-    period_[l] = 0;
+    period_[l] = period;
     for (int i = 0; i < dim; ++i) X[i][l] = y[i];
     buffered_until_ = k_;  // the buffer holds the old trial's draws
   }
