@@ -19,6 +19,9 @@ option(ESCAPADE_NATIVE "Compile escapade's own targets for this machine's instru
 option(ESCAPADE_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
 option(ESCAPADE_BUILD_PYTHON "Build the pybind11 module escapade._core" ${PROJECT_IS_TOP_LEVEL})
 option(ESCAPADE_BUILD_BENCH "Build the benchmarks in bench/" ${PROJECT_IS_TOP_LEVEL})
+# escape_mc_mpi, escape_mc over MPI processes: AUTO builds it when MPI is found, ON requires it.
+set(ESCAPADE_MPI AUTO CACHE STRING "Build escape_mc_mpi (AUTO, ON, OFF)")
+set_property(CACHE ESCAPADE_MPI PROPERTY STRINGS AUTO ON OFF)
 
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -118,6 +121,24 @@ add_executable(quasipotential src/cli/quasipotential.cpp)
 target_link_libraries(quasipotential PRIVATE escapade::escapade CLI11::CLI11)
 add_executable(basins src/cli/basins.cpp)
 target_link_libraries(basins PRIVATE escapade::escapade CLI11::CLI11)
+set(escapade_commands escape_mc frequency_response basins sysid quasipotential)
+# The MPI build of escape_mc is its own executable, so the serial commands need no MPI runtime.
+if(NOT ESCAPADE_MPI STREQUAL "OFF")
+  if(ESCAPADE_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    find_package(MPI QUIET COMPONENTS CXX)
+  endif()
+  if(MPI_CXX_FOUND)
+    add_executable(escape_mc_mpi src/cli/escape_mc.cpp)
+    target_compile_definitions(escape_mc_mpi PRIVATE ESCAPADE_WITH_MPI)
+    target_link_libraries(escape_mc_mpi PRIVATE escapade::escapade CLI11::CLI11 MPI::MPI_CXX)
+    list(APPEND escapade_commands escape_mc_mpi)
+    message(STATUS "escapade: MPI ${MPI_CXX_VERSION} found: building escape_mc_mpi")
+  else()
+    message(STATUS "escapade: no MPI (Debian libopenmpi-dev; scripts/setup.sh --mpi): escape_mc_mpi is not built")
+  endif()
+endif()
 
 if(ESCAPADE_BUILD_PYTHON)
   add_subdirectory(bindings)
@@ -142,7 +163,7 @@ include(CMakePackageConfigHelpers)
 set(ESCAPADE_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Escapade")
 install(TARGETS escapade_core escapade EXPORT EscapadeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS escape_mc frequency_response basins sysid quasipotential RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${escapade_commands} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # A pip install carries the commands inside the package, where its console scripts find them.
 if(SKBUILD AND NOT SKBUILD_STATE STREQUAL "editable")
   install(TARGETS escape_mc frequency_response basins sysid quasipotential RUNTIME DESTINATION escapade/bin

@@ -10,6 +10,10 @@ debian_packages=(
   catch2 libcli11-dev nlohmann-json3-dev
   python3-dev python3-venv
 )
+# --mpi (or ESCAPADE_MPI=ON): OpenMPI too, for escape_mc_mpi (built whenever MPI is found).
+if [[ "${1:-}" == "--mpi" || "${ESCAPADE_MPI:-}" == "ON" ]]; then
+  debian_packages+=(libopenmpi-dev openmpi-bin)
+fi
 missing=()
 for p in "${debian_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -30,14 +30,30 @@ namespace escapade::cli {
 // ---- numbers --------------------------------------------------------------------------------------
 
 // An integer written in decimal (no octal or hex prefix, no sign for a count), not empty.
+// A value quoted in a message: at most 40 characters, control characters escaped.
+inline std::string quote_value(const std::string& s) {
+  std::string out = "'";
+  for (std::size_t k = 0; k < s.size() && k < 40; ++k) {
+    const unsigned char c = static_cast<unsigned char>(s[k]);
+    if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += char(c);
+    }
+  }
+  return out + (s.size() > 40 ? "...'" : "'");
+}
+
 inline CLI::Validator decimal_integer(bool allow_sign) {
   return CLI::Validator(
       [allow_sign](std::string& s) -> std::string {
         std::size_t i = (allow_sign && !s.empty() && (s[0] == '-' || s[0] == '+')) ? 1 : 0;
-        if (s.size() <= i) return "needs an integer, not '" + s + "'";
+        if (s.size() <= i) return "needs an integer, not " + quote_value(s);
         for (std::size_t k = i; k < s.size(); ++k)
           if (s[k] < '0' || s[k] > '9')
-            return std::string("needs a decimal integer") + (allow_sign ? "" : " >= 0") + ", not '" + s + "'";
+            return std::string("needs a decimal integer") + (allow_sign ? "" : " >= 0") + ", not " + quote_value(s);
         while (s.size() > i + 1 && s[i] == '0') s.erase(i, 1);  // 010 is ten, not eight
         return "";
       },
@@ -49,11 +65,16 @@ inline CLI::Validator finite_number() {
   return CLI::Validator(
       [](std::string& s) -> std::string {
         if (s.empty()) return "needs a number, not an empty value";
+        // Decimal notation only (strtod would also take hex, "0x10", and "infinity").
+        if (s.find_first_not_of("0123456789+-.eE") != std::string::npos) {
+          const bool inf_or_nan = s.find_first_of("iInN") != std::string::npos;
+          return std::string(inf_or_nan ? "needs a finite number" : "needs a decimal number") + ", not " + quote_value(s);
+        }
         char* end = nullptr;
         errno = 0;
         const double v = std::strtod(s.c_str(), &end);
-        if (end == s.c_str() || *end != '\0') return "needs a number, not '" + s + "'";
-        if (!std::isfinite(v) || errno == ERANGE) return "needs a finite number, not '" + s + "'";
+        if (end == s.c_str() || *end != '\0') return "needs a number, not " + quote_value(s);
+        if (!std::isfinite(v) || errno == ERANGE) return "needs a finite number, not " + quote_value(s);
         return "";
       },
       "NUMBER");

@@ -9,18 +9,29 @@
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/mc/statistics.hpp"
 #include "escapade/version.hpp"
+#ifdef ESCAPADE_WITH_MPI
+#include "distributed.hpp"
+#endif
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 
 using namespace escapade;
 
 namespace {
+
+#ifdef ESCAPADE_WITH_MPI
+using Session = cli::mpi::Session;
+#else
+struct Session {  // one process
+  bool root() const { return true; }
+};
+#endif
 
 std::string format_quantile(const QuantileEstimate& q) {
   if (!q.reached) return "not reached within the horizon";
@@ -42,7 +53,7 @@ std::string format_rate(const RateEstimate& r) {
 }
 
 template <class S>
-int run(int argc, char** argv) {
+int run(int argc, char** argv, Session& session) {
   S model;
   EnsembleSettings settings;
   StartAttractor start = StartAttractor::high;
@@ -109,7 +120,26 @@ int run(int argc, char** argv) {
     for (std::uint32_t i = 0; i < settings.trials; ++i) pending.push_back(TrialStart{settings.first_trial + i, 0, {}});
   }
   // Open the outputs before the long run: an unwritable path fails now, and leaves nothing.
-  AtomicFile csv(csv_path), json(json_path);
+  std::optional<AtomicFile> csv, json;
+  std::string open_error;
+  if (session.root()) try {
+      csv.emplace(csv_path);
+      json.emplace(json_path);
+    } catch (const std::exception& e) {
+      open_error = e.what();
+    }
+#ifdef ESCAPADE_WITH_MPI
+  if (cli::mpi::any(!open_error.empty())) {  // every rank stops, rank 0 says why
+    if (session.root()) throw std::runtime_error(open_error);
+    return 2;
+  }
+  session.start_work();
+  std::vector<std::int64_t> items_per_rank(std::size_t(session.size()), 0);
+  if (session.root())
+    std::fprintf(stderr, "escape_mc: %d MPI processes share the trials (rank 0 gathers and writes)\n", session.size());
+#else
+  if (!open_error.empty()) throw std::runtime_error(open_error);
+#endif
 
   cli::catch_stop_signals();
   const auto t0 = std::chrono::steady_clock::now();
@@ -120,10 +150,26 @@ int run(int argc, char** argv) {
   while (!pending.empty()) {
     Progress p;
     EnsembleRun part;
+#ifdef ESCAPADE_WITH_MPI
+    {
+      // The Watcher's progress shows every rank's work on rank 0, whose timer (and any rank's
+      // signal) stops the round on all of them.
+      cli::mpi::Round round;
+      Progress shown;
+      const cli::Watcher watcher(shown, progress && session.root(), session.root() ? checkpoint_every : 0.0);
+      const cli::mpi::Relay relay(round, p, shown, session.root());
+      part = run_ensemble(problem, settings, &p, &pending, [&round] { return round.claim(); });
+    }
+    const std::vector<std::int64_t> items = cli::mpi::share_results(part);
+    for (std::size_t r = 0; r < items.size(); ++r) items_per_rank[r] += items[r];
+    const bool signalled = cli::mpi::any(cli::caught_signal() != 0);
+#else
     {
       const cli::Watcher watcher(p, progress, checkpoint_every);
       part = run_ensemble(problem, settings, &p, &pending);
     }
+    const bool signalled = cli::caught_signal() != 0;
+#endif
     pending.clear();
     for (const TrialResult& r : part.trials) {
       const bool stopped = r.outcome == Outcome::censored && r.periods < settings.periods;
@@ -133,12 +179,12 @@ int run(int argc, char** argv) {
         finished.push_back(r);
       }
     }
-    if (!pending.empty() && (checkpoint_every > 0.0 || cli::caught_signal())) {
+    if (session.root() && !pending.empty() && (checkpoint_every > 0.0 || signalled)) {
       AtomicFile file(checkpoint_path);
       file.stream() << checkpoint_json(settings_record, finished, pending).dump() << "\n";
       file.commit();
     }
-    if (cli::caught_signal()) break;
+    if (signalled) break;
   }
   // Every trial in its place: the finished ones, then (interrupted) the stopped ones censored where they stand.
   result.cancelled = !pending.empty();
@@ -146,17 +192,21 @@ int run(int argc, char** argv) {
   for (const TrialStart& t : pending) result.trials.push_back(TrialResult{t.trial, Outcome::censored, t.periods, t.point});
   std::sort(result.trials.begin(), result.trials.end(),
             [](const TrialResult& a, const TrialResult& b) { return a.trial < b.trial; });
-  if (!result.cancelled && !checkpoint_path.empty()) std::remove(checkpoint_path.c_str());  // done: the outputs hold it all
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!session.root()) return result.cancelled ? std::max(cli::stop_exit_code(), 130) : 0;
 
-  const nlohmann::json summary = ensemble_summary(problem, settings, result, tail_start, seconds);
-  write_csv(csv.stream(), trials_table<S>(result.trials),
+  nlohmann::json summary = ensemble_summary(problem, settings, result, tail_start, seconds);
+#ifdef ESCAPADE_WITH_MPI
+  summary["distributed"] = {{"processes", session.size()}, {"work_items_per_process", items_per_rank}};
+#endif
+  write_csv(csv->stream(), trials_table<S>(result.trials),
             {"escape_mc trials; settings: " + summary["settings"].dump(),
              "periods: escape period (escaped), divergence period (diverged) or horizon (censored); the state: the "
              "section point then (diverged: the last one inside the bound)"});
-  json.stream() << summary.dump(2) << "\n";
-  csv.commit();
-  json.commit();
+  json->stream() << summary.dump(2) << "\n";
+  csv->commit();
+  json->commit();
+  if (!result.cancelled && !checkpoint_path.empty()) std::remove(checkpoint_path.c_str());  // done: the outputs hold it all
 
   const auto& a = problem.attractors;
   const EscapeStatistics stats = run_statistics(problem, settings, result, tail_start);
@@ -184,6 +234,16 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cli::main_for_system(argc, argv, "escape_mc",
-                              [&](auto tag) { return run<typename decltype(tag)::type>(argc, argv); });
+  Session session{
+#ifdef ESCAPADE_WITH_MPI
+      argc, argv
+#endif
+  };
+  const int code = cli::main_for_system(
+      argc, argv, "escape_mc", [&](auto tag) { return run<typename decltype(tag)::type>(argc, argv, session); });
+#ifdef ESCAPADE_WITH_MPI
+  // An error once the ranks work together would leave the others waiting: end the whole job.
+  if (session.working() && code != 0 && code < 128) MPI_Abort(MPI_COMM_WORLD, code);
+#endif
+  return code;
 }

@@ -62,7 +62,7 @@ ESCAPADE_KERNEL void lane_worker(const Stepper& stepper, const Detector& detecto
 
 template <class S>
 EnsembleRun run_ensemble(const EscapeProblem<S>& problem, const EnsembleSettings& s, Progress* progress,
-                         const std::vector<TrialStart>* work) {
+                         const std::vector<TrialStart>* work, const WorkClaim& claim) {
   validate(s, problem.model);
   EnsembleRun run;
   run.grid = step_grid(s, problem.model);
@@ -86,6 +86,7 @@ EnsembleRun run_ensemble(const EscapeProblem<S>& problem, const EnsembleSettings
     for (std::size_t i = 0; i < count; ++i) slot_of[(*work)[i].trial - lowest] = i;
   }
   run.trials.resize(count);
+  if (claim) run.ran.assign(count, 0);
   std::int64_t total = 0;
   for (std::size_t i = 0; i < count; ++i) {
     run.trials[i] = TrialResult{(*work)[i].trial, Outcome::censored, (*work)[i].periods, (*work)[i].point};
@@ -105,8 +106,9 @@ EnsembleRun run_ensemble(const EscapeProblem<S>& problem, const EnsembleSettings
     {
       auto next_trial = [&](TrialStart& t) {
         if (cancelled) return false;
-        const std::uint64_t i = next++;
+        const std::uint64_t i = claim ? claim() : next++;
         if (i >= count) return false;
+        if (claim) run.ran[i] = 1;
         t = (*work)[i];
         return true;
       };
@@ -157,7 +159,7 @@ TrialReplay<S> replay_trial(const EscapeProblem<S>& problem, const EnsembleSetti
 #define ESCAPADE_INSTANTIATE(M)                                                                   \
   template void validate<M>(const EnsembleSettings&, const M&);                                  \
   template EnsembleRun run_ensemble<M>(const EscapeProblem<M>&, const EnsembleSettings&, Progress*,               \
-                                       const std::vector<TrialStart>*);                                         \
+                                       const std::vector<TrialStart>*, const WorkClaim&);                     \
   template TrialReplay<M> replay_trial<M>(const EscapeProblem<M>&, const EnsembleSettings&, std::uint32_t);
 ESCAPADE_MODELS(ESCAPADE_INSTANTIATE)
 #undef ESCAPADE_INSTANTIATE

@@ -1,0 +1,213 @@
+#pragma once
+// escape_mc over MPI processes (the escape_mc_mpi build): the trials of a round are drawn one at a
+// time from a counter on rank 0 (dynamic balancing: trial lengths differ by orders of magnitude),
+// any rank can stop the round (a signal, rank 0's checkpoint timer), and at its end rank 0 gathers
+// what every rank ran and hands the merged trials back, so each rank knows what is left. A trial
+// depends only on (seed, trial, where it stood), so the results are those of one process.
+//
+// Per trial the traffic is one fetch-and-add of 8 bytes to rank 0 and one result of 80 bytes
+// gathered (and broadcast back at the round's end); a relay thread per rank polls the stop flag
+// and adds its progress to rank 0's count every 0.1 s.
+#include "common.hpp"
+#include "escapade/mc/ensemble.hpp"
+
+#include <fcntl.h>
+#include <mpi.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace escapade::cli::mpi {
+
+// MPI for the process's life. Ranks other than 0 write no stdout, and their stderr is held back
+// until the work starts (every rank checks the same arguments: one message is enough).
+class Session {
+ public:
+  Session(int& argc, char**& argv) {
+    int provided = 0;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    if (provided < MPI_THREAD_SERIALIZED) {
+      if (rank_ == 0) std::fprintf(stderr, "escape_mc: error: the MPI library does not allow calls from several threads\n");
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+    if (rank_ != 0) {
+      std::fflush(stdout);
+      if (!std::freopen("/dev/null", "w", stdout)) MPI_Abort(MPI_COMM_WORLD, 1);
+      saved_stderr_ = ::dup(STDERR_FILENO);
+      const int null = ::open("/dev/null", O_WRONLY);
+      ::dup2(null, STDERR_FILENO);
+      ::close(null);
+    }
+  }
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  ~Session() { MPI_Finalize(); }
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool root() const { return rank_ == 0; }
+  bool working() const { return working_; }
+  // The collective part begins: from here a failing rank must end the whole job.
+  void start_work() {
+    working_ = true;
+    if (saved_stderr_ >= 0) {
+      ::dup2(saved_stderr_, STDERR_FILENO);
+      ::close(saved_stderr_);
+      saved_stderr_ = -1;
+    }
+  }
+
+ private:
+  int rank_ = 0, size_ = 1;
+  int saved_stderr_ = -1;
+  bool working_ = false;
+};
+
+// True on every rank when `flag` is on some rank.
+inline bool any(bool flag) {
+  int local = flag, global = 0;
+  MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return global != 0;
+}
+
+// One round's shared counters on rank 0: the next work item, the stop flag, the trial-periods done.
+class Round {
+ public:
+  Round() {
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    std::int64_t* base = nullptr;
+    MPI_Win_allocate(rank_ == 0 ? 3 * sizeof(std::int64_t) : 0, sizeof(std::int64_t), MPI_INFO_NULL, MPI_COMM_WORLD,
+                     &base, &win_);
+    if (rank_ == 0) {
+      MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, win_);
+      base[0] = base[1] = base[2] = 0;
+      MPI_Win_unlock(0, win_);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    MPI_Win_lock_all(0, win_);
+  }
+  Round(const Round&) = delete;
+  Round& operator=(const Round&) = delete;
+  ~Round() {
+    MPI_Win_unlock_all(win_);
+    MPI_Win_free(&win_);  // collective: every rank has ended its part of the round
+  }
+
+  std::uint64_t claim() { return std::uint64_t(fetch_add(0, 1)); }
+  void raise_stop() { fetch_add(1, 1); }
+  bool stopped() { return fetch_add(1, 0) != 0; }
+  std::int64_t add_done(std::int64_t n) { return fetch_add(2, n) + n; }
+
+ private:
+  std::int64_t fetch_add(int slot, std::int64_t n) {
+    const std::lock_guard<std::mutex> lock(mutex_);  // MPI_THREAD_SERIALIZED: one call at a time
+    std::int64_t old = 0;
+    MPI_Fetch_and_op(&n, &old, MPI_INT64_T, 0, slot, MPI_SUM, win_);
+    MPI_Win_flush(0, win_);
+    return old;
+  }
+  int rank_ = 0;
+  MPI_Win win_ = MPI_WIN_NULL;
+  std::mutex mutex_;
+};
+
+// While a round runs: `shown` (the Watcher's, with rank 0's timer and every rank's signals) stops
+// the round everywhere, a stop anywhere cancels `run` here, and rank 0's `shown` counts every
+// rank's work.
+class Relay {
+ public:
+  Relay(Round& round, Progress& run, Progress& shown, bool root)
+      : round_(round), run_(run), shown_(shown), root_(root), thread_([this] { loop(); }) {}
+  Relay(const Relay&) = delete;
+  Relay& operator=(const Relay&) = delete;
+  ~Relay() {
+    stop_ = true;
+    thread_.join();
+  }
+
+ private:
+  void loop() {
+    std::int64_t reported = 0;
+    bool raised = false;
+    while (!stop_) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      shown_.total = run_.total.load();
+      const std::int64_t done = run_.done.load();
+      const std::int64_t all = round_.add_done(done - reported);
+      reported = done;
+      if (root_) shown_.done = all;
+      if (shown_.cancelled() && !raised) {
+        round_.raise_stop();
+        raised = true;
+      }
+      if (round_.stopped()) run_.cancel = true;
+    }
+  }
+  Round& round_;
+  Progress& run_;
+  Progress& shown_;
+  const bool root_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;  // last: it starts once the members it reads exist
+};
+
+// After a round: every rank's trials in their slots, on every rank. Returns (on rank 0) how many
+// items each rank ran.
+inline std::vector<std::int64_t> share_results(EnsembleRun& part) {
+  constexpr int width = 4 + max_state_dim;  // slot, outcome, periods, point size, point
+  std::vector<double> mine;
+  for (std::size_t i = 0; i < part.trials.size(); ++i) {
+    if (!part.ran[i]) continue;
+    const TrialResult& r = part.trials[i];
+    mine.push_back(double(i));
+    mine.push_back(double(int(r.outcome)));
+    mine.push_back(double(r.periods));  // exact: periods stay far below 2^53
+    mine.push_back(double(r.point.size()));
+    for (int k = 0; k < max_state_dim; ++k) mine.push_back(k < r.point.size() ? r.point[k] : 0.0);
+  }
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const int count = int(mine.size());
+  std::vector<int> counts(size), offsets(size);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<double> all;
+  if (rank == 0) {
+    int total = 0;
+    for (int r = 0; r < size; ++r) {
+      offsets[r] = total;
+      total += counts[r];
+    }
+    all.resize(std::size_t(total));
+  }
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  int total = int(all.size());
+  MPI_Bcast(&total, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  all.resize(std::size_t(total));
+  MPI_Bcast(all.data(), total, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  for (std::size_t k = 0; k + width <= all.size(); k += width) {
+    const std::size_t i = std::size_t(all[k]);
+    if (i >= part.trials.size()) throw std::runtime_error("a rank reported a trial outside the round");
+    TrialResult& r = part.trials[i];
+    r.outcome = Outcome(int(all[k + 1]));
+    r.periods = std::int64_t(all[k + 2]);
+    r.point.resize(int(all[k + 3]));
+    for (int d = 0; d < r.point.size(); ++d) r.point[d] = all[k + 4 + std::size_t(d)];
+    part.ran[i] = 1;
+  }
+  std::vector<std::int64_t> items(std::size_t(size), 0);
+  if (rank == 0)
+    for (int r = 0; r < size; ++r) items[std::size_t(r)] = counts[std::size_t(r)] / width;
+  return items;
+}
+
+}  // namespace escapade::cli::mpi

@@ -1,0 +1,88 @@
+"""escape_mc_mpi (the MPI build, when MPI is there): the same seed gives the per-trial CSV and the
+statistics of the serial escape_mc to the bit for 1, 2 and 3 processes, with checkpoint rounds
+and across a resume with another process count; an error reaches the user as one line."""
+import json
+import os
+import pathlib
+import shutil
+import signal
+import subprocess
+import time
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+MPI_BUILD = ROOT / "build" / "escape_mc_mpi"
+MPIRUN = shutil.which("mpirun")
+pytestmark = pytest.mark.skipif(not (MPI_BUILD.exists() and MPIRUN),
+                                reason="no MPI build (scripts/setup.sh --mpi installs OpenMPI; build/escape_mc_mpi)")
+
+# Enough work that every process takes trials; escapes from period 1 to the horizon.
+ARGS = ["--sigma", "0.0035", "--trials", "96", "--periods", "4000", "--seed", "11", "--no-progress"]
+
+
+def mpirun(n, *args, **kw):
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    return subprocess.Popen([MPIRUN, "--oversubscribe", "-n", str(n), str(MPI_BUILD), *args], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
+
+
+def rows(path):
+    return [line for line in path.read_text().splitlines() if line and not line.startswith("#")]
+
+
+@pytest.fixture(scope="module")
+def serial(escape_mc, tmp_path_factory):
+    d = tmp_path_factory.mktemp("serial")
+    subprocess.run([escape_mc, *ARGS, f"--csv={d / 't.csv'}", f"--json={d / 's.json'}"], check=True,
+                   stdout=subprocess.DEVNULL)
+    return rows(d / "t.csv"), json.loads((d / "s.json").read_text())
+
+
+@pytest.mark.parametrize("n", [1, 2, 3])
+def test_any_process_count_gives_the_serial_run(serial, tmp_path, n):
+    want, summary = serial
+    p = mpirun(n, *ARGS, f"--csv={tmp_path / 't.csv'}", f"--json={tmp_path / 's.json'}", "--checkpoint-every=0.05")
+    out, err = p.communicate(timeout=300)
+    assert p.returncode == 0, err
+    assert rows(tmp_path / "t.csv") == want
+    got = json.loads((tmp_path / "s.json").read_text())
+    assert got["statistics"] == summary["statistics"]
+    assert got["distributed"]["processes"] == n
+    assert sum(got["distributed"]["work_items_per_process"]) >= 96
+
+
+def test_stopped_with_two_and_resumed_with_three(serial, tmp_path):
+    want, _ = serial
+    slow = ["--sigma", "0.0015", "--trials", "24", "--periods", "200000", "--seed", "11", "--no-progress"]
+    ref = tmp_path / "ref"
+    ref.mkdir()
+    p = mpirun(2, *slow, f"--csv={ref / 't.csv'}", f"--json={ref / 's.json'}")
+    t0 = time.perf_counter()
+    assert p.wait(timeout=600) == 0
+    seconds = time.perf_counter() - t0
+    p = mpirun(2, *slow, f"--csv={tmp_path / 't.csv'}", f"--json={tmp_path / 's.json'}")
+    time.sleep(0.5 * seconds)
+    p.send_signal(signal.SIGINT)  # mpirun passes it on to every process
+    p.communicate(timeout=120)
+    assert (tmp_path / "s.json.checkpoint").exists()
+    assert json.loads((tmp_path / "s.json").read_text())["interrupted"] is True
+    p = mpirun(3, *slow, f"--csv={tmp_path / 't.csv'}", f"--json={tmp_path / 's.json'}",
+               f"--resume={tmp_path / 's.json.checkpoint'}")
+    out, err = p.communicate(timeout=600)
+    assert p.returncode == 0, err
+    assert rows(tmp_path / "t.csv") == rows(ref / "t.csv")
+
+
+def test_an_error_is_one_line_and_a_nonzero_exit(tmp_path):
+    p = mpirun(3, "--sigma", "nan", "--trials", "8", f"--csv={tmp_path / 't.csv'}", f"--json={tmp_path / 's.json'}")
+    out, err = p.communicate(timeout=120)
+    assert p.returncode != 0
+    ours = [line for line in err.splitlines() if line.startswith("escape_mc")]
+    assert ours == ["escape_mc: error: --sigma: needs a finite number, not 'nan'"], err
+    # An output rank 0 cannot write: every process stops, none waits for the others.
+    p = mpirun(2, *ARGS, f"--csv={tmp_path / 'missing' / 't.csv'}", f"--json={tmp_path / 's.json'}")
+    out, err = p.communicate(timeout=120)
+    assert p.returncode != 0
+    assert len([line for line in err.splitlines() if line.startswith("escape_mc: error")]) == 1, err
