@@ -24,6 +24,12 @@ set(ESCAPADE_MPI AUTO CACHE STRING "Build escape_mc_mpi (AUTO, ON, OFF)")
 set_property(CACHE ESCAPADE_MPI PROPERTY STRINGS AUTO ON OFF)
 
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
+# The "sanitize" preset: every target under AddressSanitizer and UndefinedBehaviorSanitizer.
+option(ESCAPADE_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(ESCAPADE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 flags the undefined pass-through operand of its own AVX-512 intrinsics (GCC bug 105593).
   add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-maybe-uninitialized>)
@@ -104,7 +110,8 @@ add_library(escapade STATIC
   src/sysid/trial_protocol.cpp
   src/io/atomic_file.cpp
   src/io/npy.cpp
-  src/io/records.cpp)
+  src/io/records.cpp
+  src/io/text.cpp)
 add_library(escapade::escapade ALIAS escapade)
 target_link_libraries(escapade PUBLIC escapade::core OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
   PRIVATE NLopt::nlopt SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared

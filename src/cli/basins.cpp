@@ -108,7 +108,7 @@ int run(int argc, char** argv) {
   std::printf("label %d diverged: %.4f, label %d undetermined: %lld points\n", int(r.diverged_label()),
               r.fractions[r.diverged_label()], int(r.undetermined_label()), (long long)r.undetermined());
   std::printf("wrote %s and %s in %.2f s\n", npy_path.c_str(), json_path.c_str(), r.seconds);
-  return r.cancelled ? std::max(cli::stop_exit_code(), 130) : 0;
+  return r.cancelled ? cli::interrupted_exit_code() : 0;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "escapade/core/progress.hpp"
 #include "escapade/io/atomic_file.hpp"
 #include "escapade/io/records.hpp"
+#include "escapade/io/text.hpp"
 #include "escapade/models/registry.hpp"
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,7 @@
 #include <cstring>
 #include <type_traits>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -31,20 +33,7 @@ namespace escapade::cli {
 
 // An integer written in decimal (no octal or hex prefix, no sign for a count), not empty.
 // A value quoted in a message: at most 40 characters, control characters escaped.
-inline std::string quote_value(const std::string& s) {
-  std::string out = "'";
-  for (std::size_t k = 0; k < s.size() && k < 40; ++k) {
-    const unsigned char c = static_cast<unsigned char>(s[k]);
-    if (c < 0x20 || c == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    } else {
-      out += char(c);
-    }
-  }
-  return out + (s.size() > 40 ? "...'" : "'");
-}
+inline std::string quote_value(const std::string& s) { return "'" + quote_for_message(s) + "'"; }
 
 inline CLI::Validator decimal_integer(bool allow_sign) {
   return CLI::Validator(
@@ -85,7 +74,7 @@ template <class T>
 CLI::Option* add_number(CLI::App& app, const std::string& name, T& value, const std::string& help) {
   CLI::Option* o = app.add_option(name, value, help);
   if constexpr (std::is_integral_v<T>) {
-    o->check(decimal_integer(std::is_signed_v<T>));
+    o->transform(decimal_integer(std::is_signed_v<T>));  // transform: it strips leading zeros
   } else {
     o->check(finite_number());
   }
@@ -95,12 +84,14 @@ CLI::Option* add_number(CLI::App& app, const std::string& name, T& value, const 
 // ---- the model ----------------------------------------------------------------------------------
 
 inline nlohmann::json read_json_file(const std::string& path, const std::string& option) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw CLI::ValidationError(option, "cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
   try {
-    return nlohmann::json::parse(in);  // the whole file: trailing content is an error
-  } catch (const std::exception& e) {
-    throw CLI::ValidationError(option, path + " is not JSON: " + e.what());
+    return parse_json(text.str(), path);  // the whole file: trailing content is an error
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError(option, e.what());
   }
 }
 
@@ -252,6 +243,8 @@ inline void catch_stop_signals() {
   for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remember_signal);
 }
 inline int stop_exit_code() { return caught_signal() ? 128 + caught_signal() : 0; }
+// The exit of a run that stopped part-way: 128 + the signal that stopped it (130 when none did).
+inline int interrupted_exit_code() { return caught_signal() ? 128 + caught_signal() : 130; }
 
 inline void draw_progress(double fraction, double seconds) {
   const int bar = int(30 * fraction);

@@ -5,7 +5,7 @@
 // what every rank ran and hands the merged trials back, so each rank knows what is left. A trial
 // depends only on (seed, trial, where it stood), so the results are those of one process.
 //
-// Per trial the traffic is one fetch-and-add of 8 bytes to rank 0 and one result of 80 bytes
+// Per trial the traffic is one fetch-and-add of 8 bytes to rank 0 and one result of 96 bytes
 // gathered (and broadcast back at the round's end); a relay thread per rank polls the stop flag
 // and adds its progress to rank 0's count every 0.1 s.
 #include "common.hpp"

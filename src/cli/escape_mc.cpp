@@ -108,7 +108,8 @@ int run(int argc, char** argv, Session& session) {
   std::vector<std::string> inputs = cli::model_inputs(app);
   if (!resume_path.empty()) inputs.push_back(resume_path);
   check_outputs({csv_path, json_path}, {"--csv", "--json"}, inputs);
-  if (!resume_path.empty() && resume_path != checkpoint_path) check_outputs({checkpoint_path}, {"--checkpoint"}, inputs);
+  // The checkpoint may be the file resumed from (it is then replaced as the run goes on).
+  check_outputs({checkpoint_path}, {"--checkpoint"}, resume_path == checkpoint_path ? cli::model_inputs(app) : inputs);
 
   // The trials: all fresh, or where a checkpoint left them.
   const nlohmann::json settings_record = run_settings(problem, settings, step_grid(settings, model), tail_start);
@@ -193,7 +194,7 @@ int run(int argc, char** argv, Session& session) {
   std::sort(result.trials.begin(), result.trials.end(),
             [](const TrialResult& a, const TrialResult& b) { return a.trial < b.trial; });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!session.root()) return result.cancelled ? std::max(cli::stop_exit_code(), 130) : 0;
+  if (!session.root()) return result.cancelled ? cli::interrupted_exit_code() : 0;
 
   nlohmann::json summary = ensemble_summary(problem, settings, result, tail_start, seconds);
 #ifdef ESCAPADE_WITH_MPI
@@ -228,7 +229,7 @@ int run(int argc, char** argv, Session& session) {
   std::printf("wrote %s and %s in %.1f s\n", csv_path.c_str(), json_path.c_str(), seconds);
   if (result.cancelled) std::printf("the checkpoint %s holds the run: --resume %s continues it\n", checkpoint_path.c_str(),
                                     checkpoint_path.c_str());
-  return result.cancelled ? std::max(cli::stop_exit_code(), 130) : 0;
+  return result.cancelled ? cli::interrupted_exit_code() : 0;
 }
 
 }  // namespace

@@ -156,7 +156,7 @@ int run(int argc, char** argv) {
       const cli::Watcher watcher(p, progress);
       c = quasipotential_curve(model, curve, s, &p);
     }
-    if (c.cancelled) return cli::stop_exit_code() ? cli::stop_exit_code() : 130;
+    if (c.cancelled) return cli::interrupted_exit_code();
     AtomicFile csv(out + "_curve.csv");
     Table t;
     t.columns = {{"Omega", c.omega, {}, false}, {"high_to_low", c.high_to_low, {}, false},

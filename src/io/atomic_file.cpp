@@ -143,6 +143,7 @@ void check_outputs(const std::vector<std::string>& paths, const std::vector<std:
       if (absolute_of(paths[i]) == absolute_of(in))
         throw std::invalid_argument(label + " " + paths[i] + " is an input of this run: refusing to overwrite it");
   }
+  for (const std::string& path : paths) remove_stale(path);  // a killed run's, even if this one never writes it
 }
 
 }  // namespace escapade

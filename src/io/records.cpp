@@ -1,5 +1,6 @@
 #include "escapade/io/records.hpp"
 
+#include "escapade/io/text.hpp"
 #include "escapade/models/registry.hpp"
 #include "escapade/version.hpp"
 
@@ -61,6 +62,14 @@ const nlohmann::json& model_object(const nlohmann::json& record) {
 }
 }  // namespace
 
+nlohmann::json parse_json(const std::string& text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(source + " is not JSON: " + quote_for_message(e.what(), 160));
+  }
+}
+
 std::string model_kind(const nlohmann::json& record) {
   const nlohmann::json& m = model_object(record);
   if (m.is_object() && m.contains("kind")) {
@@ -84,10 +93,11 @@ S model_from_json(const nlohmann::json& record, const std::string& source, S mod
     if (!p) {
       std::string known;
       for (const Parameter<S>& q : S::parameters) known += std::string(known.empty() ? "" : ", ") + q.name;
-      throw std::invalid_argument(source + ": '" + it.key() + "' is not a parameter of " + S::kind + " (" + known + ")");
+      throw std::invalid_argument(source + ": '" + quote_for_message(it.key()) + "' is not a parameter of " + S::kind + " (" +
+                                  known + ")");
     }
     if (!it.value().is_number() || !std::isfinite(it.value().get<double>()))
-      throw std::invalid_argument(source + ": the model's " + it.key() + " must be a finite number");
+      throw std::invalid_argument(source + ": the model's " + quote_for_message(it.key()) + " must be a finite number");
     model.*(p->member) = it.value().get<double>();
   }
   return model;

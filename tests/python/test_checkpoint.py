@@ -10,7 +10,7 @@ import time
 
 import pytest
 
-ARGS = ["--sigma", "0.0020", "--trials", "48", "--periods", "100000", "--seed", "3", "--no-progress"]
+ARGS = ["--sigma", "0.0020", "--trials", "48", "--periods", "200000", "--seed", "3", "--no-progress"]
 
 
 def rows(path):
@@ -43,15 +43,18 @@ def resume(escape_mc, d, extra=()):
                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-@pytest.mark.parametrize("fraction", [0.3, 0.65])
+@pytest.mark.parametrize("fraction", [0.0, 0.5])
 def test_killed_and_resumed_is_the_uninterrupted_run(escape_mc, reference, tmp_path, fraction):
     want, summary, seconds = reference
     every = max(0.05, seconds / 20)
     p = start(escape_mc, tmp_path, f"--checkpoint-every={every}")
+    # Once the first checkpoint is there (after the set-up), kill at the given fraction of the run.
+    while not (tmp_path / "s.json.checkpoint").exists() and p.poll() is None:
+        time.sleep(0.01)
     time.sleep(fraction * seconds)
     p.send_signal(signal.SIGKILL)
     p.wait()
-    assert (tmp_path / "s.json.checkpoint").exists(), "no checkpoint after a third of the run"
+    assert (tmp_path / "s.json.checkpoint").exists(), "the run ended before the kill"
     assert not (tmp_path / "t.csv").exists()  # the outputs appear only when complete
     r = resume(escape_mc, tmp_path)
     assert r.returncode == 0, r.stderr

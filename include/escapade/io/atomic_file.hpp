@@ -35,7 +35,8 @@ void remove_temporaries() noexcept;
 
 // The checks a command makes on its outputs before it starts: no two outputs with the same path,
 // no output that is one of the inputs, and no existing output that is not a regular file.
-// std::invalid_argument naming the option (labels[i] for paths[i]) otherwise.
+// std::invalid_argument naming the option (labels[i] for paths[i]) otherwise. Then removes the
+// temporaries of these outputs that killed runs left.
 void check_outputs(const std::vector<std::string>& paths, const std::vector<std::string>& labels,
                    const std::vector<std::string>& inputs = {});
 

@@ -51,6 +51,10 @@ nlohmann::json to_json(const S& model);
 template <class S>
 S model_from_json(const nlohmann::json& record, const std::string& source, S model = S{});
 
+// The whole text as one JSON value (trailing content is an error); std::invalid_argument
+// "source is not JSON: why", on one line, otherwise.
+nlohmann::json parse_json(const std::string& text, const std::string& source);
+
 // The kind of the model a record holds ("duffing" when it names none).
 std::string model_kind(const nlohmann::json& record);
 

@@ -34,6 +34,8 @@
 // give every column it uses as a finite number (frequencies positive, amplitudes >= 0); a
 // malformed file is rejected whole, with one line: its name, the line and the reason (a cell
 // quoted in the reason is cut to 40 characters, control characters escaped).
+#include "escapade/io/text.hpp"
+
 #include <istream>
 #include <stdexcept>
 #include <string>
@@ -85,9 +87,5 @@ SweepData read_sweep_csv(const std::string& path, const SweepReadOptions& option
 
 // The branch signs of samples of one softening sweep in time order ("down" starts high, "up" low).
 std::vector<int> branches_from_sweep(const std::vector<double>& amplitude, const std::string& direction);
-
-// A piece of input fit for a one-line message: control characters escaped (\n, \r, \t, \xNN),
-// cut to `limit` characters with "..." after.
-std::string quote_for_message(const std::string& text, std::size_t limit = 40);
 
 }  // namespace escapade
