@@ -2,8 +2,10 @@
 
 The compiled library lives in the private module ``escapade._core`` (typed in ``_core.pyi``);
 this package re-exports it, with the long runs wrapped for a progress bar and result objects
-(dicts with the keys of the records the commands write) with a summary repr.
-``python -m escapade reproduce --out DIR`` makes the paper's simulation figures.
+(dicts with the keys of the records the commands write) with a summary repr; ``load`` reads any
+output of the commands back as those results, and ``escapade.plot`` draws them.
+``python -m escapade reproduce --out DIR`` makes the paper's simulation figures and
+``python -m escapade plot FILE...`` the natural picture of any output.
 """
 from ._core import (  # noqa: F401
     Duffing,
@@ -38,15 +40,20 @@ from ._api import (  # noqa: F401
     simulate_sweep,
     trial_protocol,
 )
+from ._load import load  # noqa: F401
 from ._results import (  # noqa: F401
     BasinsResult,
     EnsembleResult,
     FrequencyResponseResult,
+    PathResult,
     ProtocolResult,
+    QuasipotentialCurveResult,
     QuasipotentialResult,
+    QuasipotentialRun,
     ReplayResult,
     Result,
     SweepResult,
+    SysidResult,
 )
 
 OUTCOMES = ("escaped", "censored", "diverged")

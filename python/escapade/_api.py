@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from . import _core
 from ._progress import progress_callback
-from ._results import (BasinsResult, EnsembleResult, FrequencyResponseResult, ProtocolResult, QuasipotentialResult,
-                       ReplayResult, Result, SweepResult)
+from ._results import (BasinsResult, EnsembleResult, FrequencyResponseResult, ProtocolResult,
+                       QuasipotentialCurveResult, QuasipotentialResult, ReplayResult, SweepResult)
 
 
 DEFAULT_SCHEME, DEFAULT_STEPS = "ou-strang", 128  # the validated large step (README: "Large steps")
@@ -110,20 +110,24 @@ def continuation(model, parameter, lower, upper, *, max_step=0.02, steps_per_per
 
 
 def quasipotential(model, direction="high_to_low", *, method="both", steps_per_period=128, launch_level=1e-8,
-                   grid=256):
+                   grid=256, progress=None):
     """The barrier U from the start attractor to the saddle orbit at model.Omega (convention
     dv = f dt + sigma dW, S = 1/2 int (v' - f)^2 dt, rate ~ C exp(-U / sigma^2)), by the action plot
     ('shooting'), direct minimisation ('direct') or both. A QuasipotentialResult: barrier, each
-    method's record, the orbits, and the paths under 'paths'."""
-    return QuasipotentialResult(_core.quasipotential(model, direction, method=method, steps_per_period=steps_per_period,
-                                                     launch_level=launch_level, grid=grid))
+    method's record, the orbits, and the paths under 'paths'. progress: as run_ensemble's, counted
+    in methods finished (a run takes seconds to a minute)."""
+    with progress_callback(progress, f"quasipotential {direction} Omega={model.Omega:g}", "method") as cb:
+        return QuasipotentialResult(_core.quasipotential(model, direction, method=method,
+                                                         steps_per_period=steps_per_period, launch_level=launch_level,
+                                                         grid=grid, progress=cb))
 
 
 def quasipotential_curve(model, *, count=20, method="direct", progress=None):
-    """Both barriers at `count` frequencies inside the bistable range: a Result with Omega,
-    high_to_low, low_to_high, jump_down, jump_up, method and seconds."""
+    """Both barriers at `count` frequencies evenly inside the bistable range: a
+    QuasipotentialCurveResult with Omega, high_to_low, low_to_high, jump_down, jump_up, method and
+    seconds."""
     with progress_callback(progress, "quasipotential curve", "frequency") as cb:
-        return Result(_core.quasipotential_curve(model, count=count, method=method, progress=cb))
+        return QuasipotentialCurveResult(_core.quasipotential_curve(model, count=count, method=method, progress=cb))
 
 
 def simulate_sweep(model, *, f_high_hz=20.0, f_low_hz=15.0, frequencies=51, f_n=20.0, sigma=0.0,

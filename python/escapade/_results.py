@@ -25,14 +25,25 @@ def _hz(omega: float, f_n: float) -> str:
     return f"{omega:.5f} ({omega * f_n:.3f} Hz)"
 
 
+def _wrap(value):
+    """Nested dicts as Results, also inside lists (``fr.folds[0].Omega``)."""
+    if isinstance(value, dict) and not isinstance(value, Result):
+        return Result(value)
+    if isinstance(value, list):
+        return [_wrap(v) for v in value]
+    return value
+
+
 class Result(dict):
     """A dict of a run's record; ``r.key`` reads ``r["key"]``, nested dicts are Results too."""
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
         for key, value in self.items():
-            if isinstance(value, dict) and not isinstance(value, Result):
-                super().__setitem__(key, Result(value))
+            super().__setitem__(key, _wrap(value))
+
+    def __setitem__(self, key, value):
+        super().__setitem__(key, _wrap(value))
 
     def __getattr__(self, name):
         try:
@@ -145,6 +156,59 @@ class QuasipotentialResult(Result):
     def to_pandas(self, method: str = "direct"):
         """A method's path as a DataFrame (the command's PREFIX_path_<direction>_<method>.csv)."""
         return _table(self["paths"][method])
+
+
+class QuasipotentialCurveResult(Result):
+    """Both barriers across the bistable range (quasipotential_curve; the quasipotential command's
+    'curve' and PREFIX_curve.csv). Keys: Omega (array), high_to_low and low_to_high (arrays of U,
+    NaN where a frequency failed), jump_down and jump_up (the folds' Omega), method, seconds."""
+
+    def summary(self) -> str:
+        w = np.asarray(self["Omega"])
+        if len(w) == 0:
+            return "no frequencies"
+        return f"{len(w)} frequencies, Omega in [{w.min():.5g}, {w.max():.5g}], method {self.get('method', '?')}"
+
+    def to_pandas(self):
+        """Omega, high_to_low, low_to_high as a DataFrame (the command's PREFIX_curve.csv)."""
+        return _table({k: self[k] for k in ("Omega", "high_to_low", "low_to_high")})
+
+
+class QuasipotentialRun(Result):
+    """The quasipotential command's whole JSON read back (escapade.load): version, model, settings,
+    high_to_low and/or low_to_high (each a QuasipotentialResult, as quasipotential() returns, with
+    its paths read from their CSVs), and, when the command ran with --curve, 'curve' (a
+    QuasipotentialCurveResult) and, with --mc-summary, 'monte_carlo_fit'."""
+
+    def summary(self) -> str:
+        parts = [f"{d} U = {self[d]['barrier']:.6g}" for d in ("high_to_low", "low_to_high") if d in self]
+        return f"{self['model']['kind']} Omega={self['model']['Omega']:g}: " + ", ".join(parts)
+
+
+class PathResult(Result):
+    """One minimum-action path (the quasipotential command's PREFIX_path_<direction>_<method>.csv):
+    version, model, direction, method, settings, and 'path' {t, x, v, u, action}."""
+
+    def summary(self) -> str:
+        p = self["path"]
+        return (f"{self['direction']} by {self['method']}: {len(p['t'])} points, action "
+                f"{p['action'][-1]:.6g} at the end")
+
+    def to_pandas(self):
+        return _table(self["path"])
+
+
+class SysidResult(Result):
+    """The sysid command's JSON: version, input (path, samples, f_n, a_p, columns and units),
+    amplitude_scale, analytic and numerical (each fit: step, algorithm, values, std_errors, cost,
+    rms, model, identified, ...), model (the fitted one, without Omega: what --model reads;
+    Duffing(**r.model) builds it), physical (the model in the data's amplitude unit), identified,
+    warnings, wall_seconds."""
+
+    def summary(self) -> str:
+        m = self["model"]
+        return (f"fitted beta={m['beta']:.5g}, F={m['F']:.5g}, eta={m['eta']:.5g} from {self['input']['samples']} "
+                f"samples; identified={self['identified']}")
 
 
 class ReplayResult(Result):

@@ -196,3 +196,163 @@ def quasipotential(ax, f_hz, high_to_low, low_to_high, folds_hz=(), marks=()):
         ax.plot([f], [u], style, ms=9, mfc="none", mew=1.5, label=label)
     ax.set_xlabel("forcing frequency f (Hz)")
     ax.set_ylabel("quasipotential barrier U")
+
+
+# --- any result: escapade.plot.draw and `python -m escapade plot FILE...` ---------------------------
+
+def _run_label(settings, varying):
+    """A legend entry naming what differs between runs (sigma by default)."""
+    parts = []
+    for key in varying or ["sigma"]:
+        value = settings["model"][key] if key in settings["model"] else settings.get(key)
+        parts.append(f"{key} = {value:g}" if isinstance(value, (int, float)) else f"{key} = {value}")
+    return ", ".join(parts)
+
+
+def survival_runs(ax, runs, labels=None, confidence=0.95):
+    """Kaplan-Meier P_H(t) of one or several escape_mc runs (EnsembleResults) as steps, each with its
+    pointwise band (Greenwood standard error, normal approximation at `confidence`), labelled by the
+    settings that differ between the runs."""
+    from statistics import NormalDist
+
+    z = NormalDist().inv_cdf(0.5 + confidence / 2)
+    if labels is None:
+        keys = [k for k in ("sigma", "Omega", "start", "scheme", "seed", "periods", "trials")
+                if len({str(r["settings"]["model"].get(k, r["settings"].get(k))) for r in runs}) > 1]
+        labels = [_run_label(r["settings"], keys) for r in runs]
+    import matplotlib
+    colours = matplotlib.colormaps["viridis"](np.linspace(0.0, 0.9, len(runs))) if len(runs) > 1 else ["k"]
+    for r, label, colour in zip(runs, labels, colours):
+        km = r["statistics"]["survival_kaplan_meier"]
+        t, p, se = (np.asarray(km[k], float) for k in ("time", "survival", "std_error"))
+        se = np.nan_to_num(se)
+        ax.step(t, p, where="post", color=colour, label=label)
+        ax.fill_between(t, np.clip(p - z * se, 0, 1), np.clip(p + z * se, 0, 1), step="post", color=colour,
+                        alpha=0.2, lw=0)
+    ax.set_ylim(0, 1.02)
+    ax.set_xlabel("time (forcing periods)")
+    ax.set_ylabel(r"$P(t)$, probability of not having escaped (Kaplan-Meier)")
+    ax.set_title(f"Survival, {100 * confidence:.0f}% pointwise bands", fontsize=10)
+    ax.legend(fontsize=8)
+
+
+def _kind(result):
+    from . import _results as R
+
+    for cls, kind in ((R.EnsembleResult, "escape_mc"), (R.BasinsResult, "basins"),
+                      (R.FrequencyResponseResult, "frequency_response"), (R.QuasipotentialRun, "quasipotential"),
+                      (R.QuasipotentialResult, "quasipotential"), (R.PathResult, "path"),
+                      (R.QuasipotentialCurveResult, "quasipotential_curve")):
+        if isinstance(result, cls):
+            return kind
+    raise ValueError(f"no picture for a {type(result).__name__} (escape_mc, basins, frequency_response and "
+                     "quasipotential outputs have one)")
+
+
+def _frequency_response_result(ax, fr):
+    c = fr["curve"]
+    p = fr["settings"].get("parameter", "Omega")
+    frequency_response(ax, c[p], c["amplitude"], c["stability"] == "stable",
+                       folds=[(f["name"], f[p], f["first_harmonic_amplitude"]) for f in fr["folds"]],
+                       label="period-1 orbits", f_n=fr["settings"].get("f_n", F_N))
+    if p == "Omega":
+        hz_axis(ax, fr["settings"].get("f_n", F_N))
+    else:
+        ax.set_xlabel(p)
+    ax.legend(fontsize=8)
+
+
+def _basins_result(ax, b):
+    handles = basins(ax, b["labels"], b["x"], b["v"], list(b["legend"]),
+                     [(a["name"], a["section_point"]) for a in b["attractors"]],
+                     title=f"Basins at $\\Omega$ = {b['model']['Omega']:g}, section phase "
+                           f"{b['settings']['section_phase']:g}")
+    ax.legend(handles=handles, fontsize=8, loc="upper right", framealpha=0.9)
+
+
+def _paths(ax, directions):
+    """Minimum-action paths in the (x, v) plane, from their start attractor to the crossing."""
+    for q in directions:
+        colour = DIRECTION_COLOURS.get(q["direction"], "k")
+        for method, style in (("shooting", "-"), ("direct", ":")):
+            if method in q.get("paths", {}):
+                p = q["paths"][method]
+                ax.plot(p["x"], p["v"], style, color=colour, lw=0.6,
+                        label=f"{q['direction']} ({method}), U = {q[method]['barrier']:.4g}")
+        for name, key, marker in (("start", "start", "o"), ("saddle", "saddle", "X")):
+            if isinstance(q.get(key), dict) and "section_point" in q[key]:
+                ax.plot(*q[key]["section_point"][:2], marker, color="white", mec="k", ms=9, ls="none")
+    ax.set_xlabel("displacement $x$")
+    ax.set_ylabel(r"velocity $\dot x$")
+    ax.set_title("Most probable escape paths (start orbit's section point: circle, saddle: cross)", fontsize=9)
+    ax.legend(fontsize=7)
+
+
+def draw(results, ax=None):
+    """The natural picture of one or several results (escapade.load's or the API's): survival curves
+    with bands for escape_mc runs (several overlaid), a basin map, a frequency response with its
+    folds, escape paths, or the barriers against frequency. Several results must be of one kind
+    (escape_mc runs) to share one picture. Returns the matplotlib Figure."""
+    import matplotlib.pyplot as plt
+
+    results = list(results) if isinstance(results, (list, tuple)) else [results]
+    kinds = {_kind(r) for r in results}
+    if len(kinds) > 1 or (len(results) > 1 and kinds != {"escape_mc"}):
+        raise ValueError("several results share a picture only when all are escape_mc runs")
+    kind = kinds.pop()
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(7.0, 5.0))
+    fig = ax.figure
+    r = results[0]
+    if kind == "escape_mc":
+        survival_runs(ax, results)
+    elif kind == "basins":
+        _basins_result(ax, r)
+    elif kind == "frequency_response":
+        _frequency_response_result(ax, r)
+    elif kind == "quasipotential":
+        _paths(ax, [r[d] for d in ("high_to_low", "low_to_high") if d in r] if "direction" not in r else [r])
+    elif kind == "path":
+        p = r["path"]
+        ax.plot(p["x"], p["v"], "-", color=DIRECTION_COLOURS.get(r["direction"], "k"), lw=0.6,
+                label=f"{r['direction']} ({r['method']}), action {p['action'][-1]:.4g}")
+        ax.set_xlabel("displacement $x$")
+        ax.set_ylabel(r"velocity $\dot x$")
+        ax.legend(fontsize=8)
+    else:
+        f_n = F_N
+        folds = [(n, r[k] * f_n) for n, k in (("jump-down", "jump_down"), ("jump-up", "jump_up")) if k in r]
+        quasipotential(ax, np.asarray(r["Omega"]) * f_n, r["high_to_low"], r["low_to_high"], folds)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def main(argv=None):
+    """python -m escapade plot FILE... [--out PICTURE]: the natural picture of the outputs."""
+    import argparse
+    import pathlib
+
+    p = argparse.ArgumentParser(prog="python -m escapade plot",
+                                description="Draw any output of escapade's commands: survival curves with bands "
+                                            "(one or several escape_mc runs), a basin map, a frequency response with "
+                                            "its folds, escape paths, the barriers against frequency.")
+    p.add_argument("files", nargs="+", help="outputs of escape_mc, basins, frequency_response or quasipotential")
+    p.add_argument("--out", help="the picture to write (.png, .pdf, .svg); default: FILE's name with .png")
+    a = p.parse_args(argv)
+    import matplotlib
+    matplotlib.use("Agg")
+    from ._load import load
+
+    try:
+        results = [load(f) for f in a.files]
+        fig = draw(results)
+    except (ValueError, OSError, KeyError) as e:
+        print(f"python -m escapade plot: {e}", file=__import__("sys").stderr)
+        return 2
+    out = pathlib.Path(a.out) if a.out else pathlib.Path(a.files[0]).with_suffix(".png")
+    if not a.out and out.resolve() == pathlib.Path(a.files[0]).resolve():
+        out = out.with_name(out.stem + "_plot.png")
+    fig.savefig(out, dpi=150, bbox_inches="tight")
+    print(f"wrote {out}")
+    return 0

@@ -44,6 +44,22 @@ LARGE_STEP = dict(scheme="ou-strang", steps_per_period=128)
 PAPER_SCHEME = dict(scheme="euler-maruyama", dt=1e-4)
 SEED = 1
 
+# The paper's figure each file reproduces (figures numbered in the paper's order; the experiment's
+# own figures, 1-3 and 6-11, have no simulation counterpart).
+PAPER_FIGURES = {
+    "frequency_response": "Figs. 4 and 5 (analytic approximation; numerical continuation)",
+    "basins_18hz": "Fig. 12 (basins at 18 Hz)",
+    "basins_frequencies": "Fig. 16 (basins at several excitation frequencies)",
+    "trial_norm": "Fig. 13 (norm of the Poincare section of one Euler-Maruyama trial)",
+    "escape_vs_sigma": "Fig. 14 (median escape time against sigma); panel (b) in the form of Fig. 8",
+    "survival_vs_sigma": "Fig. 15, right (simulated P_H(t) against sigma)",
+    "survival_vs_frequency": "Fig. 18, right (simulated P_H(t) against frequency)",
+    "escape_vs_frequency": "Fig. 17, right (simulated box plots against frequency)",
+    "log_rate_vs_inverse_sigma2": "Fig. 19 (U from the slope of log lambda against 1/sigma^2)",
+    "escape_paths": "Figs. 20 and 21 (most probable escape paths, high -> low and low -> high)",
+    "quasipotential_vs_frequency": "Fig. 22 (quasipotential against frequency, both directions)",
+}
+
 
 @dataclasses.dataclass
 class Record:
@@ -113,6 +129,7 @@ class Context:
         self.ensembles = {}
         self.overall = None  # the bar over all planned trial-periods, with the time left
         self.overall_done = 0
+        self.planned = set()  # plan(): the Monte Carlo points the chosen figures need
         self.mc_work, self.mc_seconds = 0, 0.0  # trial-periods integrated, and their time
 
     def base_settings(self):
@@ -158,15 +175,25 @@ class Context:
         """The rate figure's extension to small noise, (sigma, horizon); none with the paper's scheme."""
         return [] if self.paper_scheme else self.size["rate_sigmas"]
 
-    def planned_points(self):
+    def plan(self, names):
+        """The Monte Carlo points the figures `names` need, (Omega, sigma, periods): the bar and the
+        time left count these alone (reproduce --only counts only its own work)."""
         s = self.size
-        return len({(0.9, x) for x in s["sigmas"]} | {(f / F_N, s["frequency_sigma"]) for f in s["frequencies_hz"]}) + \
-            len(self.rate_sigmas())
+        sigma_runs = [(0.9, x, s["periods"]) for x in s["sigmas"]]
+        needs = {
+            "trial_norm": [(0.9, s["trial_sigma"], s["periods"])] if s["trial_sigma"] in s["sigmas"] else [],
+            "escape_vs_sigma": sigma_runs, "survival_vs_sigma": sigma_runs,
+            "log_rate_vs_inverse_sigma2": sigma_runs + [(0.9, x, p) for x, p in self.rate_sigmas()],
+            "survival_vs_frequency": [(f / F_N, s["frequency_sigma"], s["periods"]) for f in s["frequencies_hz"]],
+            "escape_vs_frequency": [(f / F_N, s["frequency_sigma"], s["periods"]) for f in s["frequencies_hz"]],
+        }
+        self.planned = {(round(w, 12), round(x, 12), p) for name in names for w, x, p in needs.get(name, [])}
+
+    def planned_points(self):
+        return len(self.planned)
 
     def planned_trial_periods(self):
-        s = self.size
-        main = (self.planned_points() - len(self.rate_sigmas())) * s["trials"] * s["periods"]
-        return main + sum(s["trials"] * p for _, p in self.rate_sigmas())
+        return sum(self.size["trials"] * p for _, _, p in self.planned)
 
     def save(self, name, fig, arrays, meta):
         """NAME.png, NAME.pdf, NAME.npz, NAME.json; returns the file names."""
@@ -217,19 +244,20 @@ def fig_frequency_response(ctx):
                             folds=[("jump-down", folds_a["omega"][0], folds_a["amplitude"][0]),
                                    ("jump-up", folds_a["omega"][1], folds_a["amplitude"][1])],
                             label="Nayfeh, first order", colour="#1f77b4")
-    ax1.set_ylabel(r"nondimensional amplitude $A = a / a_p$")
     ax1.set_title(r"(a) analytic approximation: $\beta = -0.48$, $\hat F_0 = \eta = 0.0104$", fontsize=9)
     plot.frequency_response(ax2, fr["curve"]["Omega"], fr["curve"]["amplitude"], stable_n,
                             folds=[(n, f["Omega"], f["first_harmonic_amplitude"]) for n, f in sorted(folds_n.items())],
                             label="continuation", colour="k")
     ax2.set_title(r"(b) numerical continuation: $\beta = -0.48$, $F = 0.007$, $\eta = 0.009$", fontsize=9)
+    # One amplitude normalisation for both panels: the model is in units of a_p (the largest
+    # measured amplitude, as sysid fits it), so A = a / a_p on one shared scale.
+    top = 1.15 * max(am[window].max(), fr["curve"]["amplitude"].max())
     for ax in (ax1, ax2):
         ax.set_xlim(0.75, 1.05)
-        ax.set_ylim(bottom=0)
+        ax.set_ylim(0, top)
+        ax.set_ylabel(r"first-harmonic amplitude $A = a / a_p$")
         ax.legend(fontsize=8, loc="upper right")
         plot.hz_axis(ax)
-    ax1.set_ylim(0, 1.3)
-    ax2.set_ylim(0, 1.3 * fr["curve"]["amplitude"].max())
     fig.tight_layout()
 
     numbers = {
@@ -547,6 +575,32 @@ def _section_points(t, x, v, period):
     return np.interp(ts, t, x), np.interp(ts, t, v)
 
 
+def _relaxation_ensemble(m, path, shooting, b, destination, count=6, reach=150):
+    """Noise-free trajectories from just past the escape path's boundary crossing on the
+    destination's side, on the phase-0 section: starts at the crossing plus 1e-3 to 4e-3 along the
+    path's last step (which leaves the start basin) and up to 1e-3 across it; a trajectory is kept
+    when its last section point lies nearer the destination attractor than the other one. Returns
+    (the kept trajectories' section points, how many were tried)."""
+    cross = np.asarray(shooting["crossing_point"], float)
+    step = np.array([path["x"][-1] - path["x"][-2], path["v"][-1] - path["v"][-2]])
+    along = step / np.linalg.norm(step)
+    across = np.array([-along[1], along[0]])
+    points = {a["name"]: np.asarray(a["section_point"]) for a in b["attractors"]}
+    other = "high" if destination == "low" else "low"
+    t0 = shooting["crossing_time"]
+    kept, tried = [], 0
+    for k in range(count):
+        start = cross + (1e-3 + 3e-3 * k / max(count - 1, 1)) * along + (1e-3 * ((k % 3) - 1)) * across
+        tried += 1
+        xs, vs = _orbit(m, start, periods=reach, t0=t0, samples=64)
+        ts = np.linspace(t0, t0 + reach * m.period, len(xs))
+        sx, sv = _section_points(ts, xs, vs, m.period)
+        end = np.array([sx[-1], sv[-1]])
+        if np.linalg.norm(end - points[destination]) < np.linalg.norm(end - points[other]):
+            kept.append((sx, sv))
+    return kept, tried
+
+
 def fig_escape_paths(ctx):
     name = "escape_paths"
     m = model(0.9)
@@ -564,20 +618,18 @@ def fig_escape_paths(ctx):
                               saddle=q["saddle"]["section_point"])
         for im in ax.get_images():
             im.set_alpha(0.35)
-        # The paper's ensemble from the saddle on: noise-free trajectories from the crossing point and
-        # from points 1e-3 away from it, sampled on the section.
-        rng = np.random.default_rng(SEED)
-        relax = []
-        for k in range(6):
-            start = np.asarray(sh["crossing_point"]) + (0 if k == 0 else 1e-3 * rng.normal(size=2))
-            t0 = sh["crossing_time"]
-            xs, vs = _orbit(m, start, periods=150, t0=t0, samples=64)
-            ts = np.linspace(t0, t0 + 150 * m.period, len(xs))
-            relax.append(_section_points(ts, xs, vs, m.period))
+        # The paper's ensemble from the saddle on: noise-free trajectories from just past the crossing
+        # on the destination's side (along the path's last step, 1e-3 to 4e-3 beyond the boundary, a
+        # little to either side of it), each kept only when it ends at the destination attractor.
+        relax, ends = _relaxation_ensemble(m, path, sh, b, "low" if direction == "high_to_low" else "high")
+        numbers[f"{direction} relaxations reaching the destination"] = f"{len(relax)} of {ends}"
         section = _section_points(path["t"], path["x"], path["v"], m.period)
         title = ("(a) high -> low" if col == 0 else "(b) low -> high") + \
             f": U = {q['barrier']:.4g} (direct minimisation {q['direct']['barrier']:.4g})"
         plot.escape_path(ax, section, relax, plot.DIRECTION_COLOURS[direction], title)
+        for h in handles:  # the attractor and saddle markers above the trajectories drawn over them
+            if hasattr(h, "set_zorder"):
+                h.set_zorder(10)
         box = 0.9
         ax.set_xlim(-box, box)
         ax.set_ylim(-box, box)
@@ -602,55 +654,84 @@ def fig_escape_paths(ctx):
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
     return Record(name, "Most probable escape paths",
                   "Minimum-action paths from each attractor to the boundary of its basin at Omega = 0.9 (the "
-                  "action plot), on the phase-0 section over the basins, with noise-free trajectories from the "
-                  "crossing on (grey); below, the control u (the optimal noise) and the action accumulated, "
+                  "action plot), on the phase-0 section over the basins, with noise-free trajectories from just "
+                  "past the crossing on the destination's side (grey); below, the control u (the optimal noise) and the action accumulated, "
                   "which ends at U.", settings, numbers, files)
+
+
+def _fold_frequencies(count, jump_down, jump_up):
+    """`count` frequencies strictly inside (jump_down, jump_up), densest near both folds (Chebyshev
+    nodes): both ends of the bistable range are covered, where one barrier vanishes."""
+    k = np.arange(count)
+    return 0.5 * (jump_down + jump_up) - 0.5 * (jump_up - jump_down) * np.cos(np.pi * (k + 0.5) / count)
 
 
 def fig_quasipotential_frequency(ctx):
     name = "quasipotential_vs_frequency"
-    count = 24 if ctx.size_name == "paper" else 6
-    curve = escapade.quasipotential_curve(model(), count=count, method="direct")
-    f_hz = curve["Omega"] * F_N
+    count = 24 if ctx.size_name == "paper" else 8
+    fr = escapade.frequency_response(model(), omega_min=0.75, omega_max=1.05, f_n=F_N, max_step=0.005)
+    folds_n = {f["name"]: f["Omega"] for f in fr["folds"]}
+    jump_down, jump_up = folds_n["jump-down"], folds_n["jump-up"]
+    omega = _fold_frequencies(count, jump_down, jump_up)
+    barriers = {"high_to_low": np.full(count, np.nan), "low_to_high": np.full(count, np.nan)}
+    t_curve = time.perf_counter()
+    failures = []
+    for i, w in enumerate(omega):
+        for direction in barriers:
+            try:
+                barriers[direction][i] = escapade.quasipotential(model(w), direction, method="direct",
+                                                                 progress=False)["barrier"]
+            except (ValueError, RuntimeError) as e:  # too near a fold for the minimisation: a gap
+                failures.append(f"{direction} at Omega={w:.5f}: {e}")
+        if ctx.progress is not False:
+            print(f"reproduce: quasipotential {i + 1} of {count} frequencies (Omega = {w:.5f}: "
+                  f"{barriers['high_to_low'][i]:.3g}, {barriers['low_to_high'][i]:.3g})", file=sys.stderr, flush=True)
+    seconds = time.perf_counter() - t_curve
+    f_hz = omega * F_N
     fig, (ax,) = _figure(1, width=7.0, height=4.8)
     marks = [(0.9 * F_N, 4.21e-5, "paper, 18 Hz (action plot)", "k^"), (0.9 * F_N, 2.82e-3, None, "k^")]
-    # The Monte Carlo fit at 18 Hz, when this run made the sigma ensembles.
-    runs = [(sg, r) for (w, sg, _), r in ctx.ensembles.items() if w == round(0.9, 12)]
-    mc = None
-    if len(runs) >= 2:
-        sig = np.array([x for x, _ in runs])
-        rates = [r["statistics"]["escape_rate"] for _, r in runs]
-        rate, lo, hi = (np.array([_number(q[k]) for q in rates]) for k in ("rate_per_period", "lower", "upper"))
-        ok = rate > 0
-        if ok.sum() >= 2:
-            mc = barrier_fit(sig[ok], rate[ok], lo[ok], hi[ok])
-            marks.append((0.9 * F_N, mc["barrier"], "Monte Carlo fit (this run)", "gD"))
-    folds = [("jump-down", curve["jump_down"] * F_N), ("jump-up", curve["jump_up"] * F_N)]
-    plot.quasipotential(ax, f_hz, curve["high_to_low"], curve["low_to_high"], folds, marks)
-    if mc is not None:
-        ax.errorbar([0.9 * F_N], [mc["barrier"]], yerr=[[mc["barrier"] - mc["lower"]], [mc["upper"] - mc["barrier"]]],
+    # One Monte Carlo U per frequency this run simulated at several sigma (report.md's table).
+    mc_fits = _monte_carlo_barriers(ctx)
+    for w, fit in mc_fits.items():
+        marks.append((w * F_N, fit["barrier"], f"Monte Carlo fit at {w * F_N:g} Hz (this run)", "gD"))
+    folds = [("jump-down", jump_down * F_N), ("jump-up", jump_up * F_N)]
+    plot.quasipotential(ax, f_hz, barriers["high_to_low"], barriers["low_to_high"], folds, marks)
+    for w, fit in mc_fits.items():
+        ax.errorbar([w * F_N], [fit["barrier"]], yerr=[[fit["barrier"] - fit["lower"]], [fit["upper"] - fit["barrier"]]],
                     color="g", capsize=3, lw=1)
+    ax.set_xlim(jump_down * F_N - 0.15, jump_up * F_N + 0.15)
     ax.set_title("Quasipotential barriers across the bistable range", fontsize=10)
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
+    diff = barriers["high_to_low"] - barriers["low_to_high"]
     crossover = None
-    diff = curve["high_to_low"] - curve["low_to_high"]
-    if np.any(diff > 0):
-        crossover = float(f_hz[np.argmax(diff > 0)])
+    above = np.flatnonzero(diff > 0)
+    if len(above) and above[0] > 0 and diff[above[0] - 1] < 0:
+        # linear interpolation of the difference between the last frequency below and the first above
+        i = above[0]
+        crossover = float(f_hz[i - 1] + (f_hz[i] - f_hz[i - 1]) * -diff[i - 1] / (diff[i] - diff[i - 1]))
     numbers = {"frequencies": count, "jump-down (Hz)": folds[0][1], "jump-up (Hz)": folds[1][1],
-               "U high->low, lowest frequency": float(curve["high_to_low"][0]),
-               "U low->high, lowest frequency": float(curve["low_to_high"][0]),
-               "first frequency where high->low exceeds low->high (Hz)": crossover if crossover else "none",
-               "curve seconds": curve["seconds"]}
-    if mc is not None:
-        numbers["U Monte Carlo fit at 18 Hz"] = mc["barrier"]
-    arrays = dict(omega=curve["Omega"], f_hz=f_hz, high_to_low=curve["high_to_low"], low_to_high=curve["low_to_high"])
-    settings = dict(count=count, f_n=F_N, **_quasipotential_settings())
+               "lowest frequency (Hz)": float(f_hz[0]), "highest frequency (Hz)": float(f_hz[-1]),
+               "U high->low, lowest frequency": float(barriers["high_to_low"][0]),
+               "U low->high, lowest frequency": float(barriers["low_to_high"][0]),
+               "U high->low, highest frequency": float(barriers["high_to_low"][-1]),
+               "U low->high, highest frequency": float(barriers["low_to_high"][-1]),
+               "crossover: high->low exceeds low->high from (Hz)": crossover if crossover else "none",
+               "frequencies that failed": len(failures), "curve seconds": seconds}
+    for w, fit in mc_fits.items():
+        numbers[f"U Monte Carlo fit at {w * F_N:g} Hz"] = fit["barrier"]
+    arrays = dict(omega=omega, f_hz=f_hz, high_to_low=barriers["high_to_low"], low_to_high=barriers["low_to_high"],
+                  folds_omega=np.array([jump_down, jump_up]))
+    settings = dict(count=count, f_n=F_N, placement="Chebyshev nodes between the continued folds (densest near them)",
+                    **_quasipotential_settings())
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers,
-                                             monte_carlo_fit=mc))
+                                             monte_carlo_fits={f"{w:g}": fit for w, fit in mc_fits.items()},
+                                             failures=failures))
     return Record(name, "Quasipotential against the forcing frequency",
-                  "Both barriers (direct minimisation) at frequencies evenly inside the bistable range; escape from the "
-                  "high attractor in red, from the low one in blue, as in the paper.", settings, numbers, files)
+                  "Both barriers (direct minimisation) at frequencies inside the bistable range, densest near the "
+                  "folds; escape from the high attractor in red, from the low one in blue, as in the paper. Near "
+                  "jump-up the barrier out of the high attractor exceeds the one out of the low (the crossover).",
+                  settings, numbers, files)
 
 
 # Figure name (its files' stem) -> the function that makes it.
@@ -681,6 +762,41 @@ def _grid_words(grid):
     return f"{grid['scheme']} at {grid['steps_per_period']} steps per forcing period"
 
 
+def _monte_carlo_barriers(ctx):
+    """One Monte Carlo U per frequency: the weighted fit of log lambda against 1/sigma^2 over every
+    sigma this run simulated at that frequency (at least two with escapes), {Omega: fit}."""
+    by_omega = {}
+    for (w, sg, _), r in ctx.ensembles.items():
+        by_omega.setdefault(w, []).append((sg, r["statistics"]["escape_rate"]))
+    fits = {}
+    for w, runs in sorted(by_omega.items()):
+        sig = np.array([x for x, _ in runs])
+        rate, lo, hi = (np.array([_number(q[k]) for _, q in runs]) for k in ("rate_per_period", "lower", "upper"))
+        try:
+            fits[w] = barrier_fit(sig, rate, lo, hi)
+        except ValueError:  # fewer than two sigma with escapes: no slope
+            continue
+    return fits
+
+
+def _barrier_table(ctx):
+    """report.md's table of barriers: one Monte Carlo U per frequency beside the minimum action."""
+    fits = _monte_carlo_barriers(ctx)
+    if not fits:
+        return []
+    lines = ["## The barrier U high -> low, one Monte Carlo value per frequency", "",
+             "The Monte Carlo U is the weighted fit of log lambda = log C - U / sigma^2 over every sigma simulated "
+             "at that frequency in this run; frequencies with fewer than two sigma with escapes have none.", "",
+             "| Omega | f (Hz) | sigma simulated | U Monte Carlo [95%] | U minimum action |", "| --- | --- | --- | --- | --- |"]
+    for w, fit in fits.items():
+        u_min = escapade.quasipotential(model(w), "high_to_low", method="direct", progress=False)["barrier"] \
+            if abs(w - 0.9) > 1e-12 else ctx.minimum_action_barrier()
+        n = sum(1 for (ww, _, _) in ctx.ensembles if ww == w)
+        lines.append(f"| {w:g} | {w * F_N:g} | {n} | {fit['barrier']:.4g} [{fit['lower']:.4g}, {fit['upper']:.4g}] "
+                     f"| {u_min:.4g} |")
+    return lines + [""]
+
+
 def write_report(out, records, ctx, seconds):
     lines = [f"# escapade {escapade.__version__}: the paper's simulation figures", "",
              f"Sizes: `{ctx.size_name}` ({ctx.size['trials']} trials per point, {ctx.size['periods']} periods, "
@@ -688,8 +804,10 @@ def write_report(out, records, ctx, seconds):
              f"- {-PAPER['beta']} x^3 = {PAPER['F']} cos(Omega t) + sigma xi, f = Omega x {F_N:g} Hz. "
              f"Monte Carlo: {_grid_words(ctx.grid)}, Philox noise; an escape is the first phase-0 section point "
              "inside the low attractor's capture ball.", ""]
+    lines += _barrier_table(ctx)
     for r in records:
-        lines += [f"## {r.title}", "", r.description, "", "Files: " + ", ".join(f"`{f}`" for f in r.files), "",
+        lines += [f"## {r.title}", "", f"Paper: {PAPER_FIGURES.get(r.name, 'no figure of the paper')}.", "",
+                  r.description, "", "Files: " + ", ".join(f"`{f}`" for f in r.files), "",
                   "Settings: `" + json.dumps(_jsonable(r.settings)) + "`", "", "| key number | value |", "| --- | --- |"]
         lines += [f"| {k} | {_fmt(v)} |" for k, v in r.numbers.items()]
         lines.append("")
@@ -703,8 +821,10 @@ def reproduce(out, quick=False, only=None, progress=None, paper_scheme=False):
     matplotlib.use("Agg")  # headless: files only
     ctx = Context(out, "quick" if quick else "paper", progress, paper_scheme)
     figures = [f for name, f in FIGURES.items() if not only or name in only]
-    show = sys.stderr.isatty() if progress is None else progress
-    if show:
+    ctx.plan([name for name, f in FIGURES.items() if f in figures])
+    from ._progress import _in_notebook
+    show = (sys.stderr.isatty() or _in_notebook()) if progress is None else progress
+    if show and ctx.planned_trial_periods() > 0:
         try:
             from tqdm.auto import tqdm
             ctx.overall = tqdm(total=ctx.planned_trial_periods(), desc="Monte Carlo", unit="trial-period",

@@ -1,0 +1,217 @@
+"""escapade.load: any output of the five commands back as the result type the Python API returns.
+
+A JSON record becomes Python values by the rules of the bindings' converter (bindings/convert.hpp):
+a list of numbers (null: NaN) is a numpy vector, int64 when every entry is an integer; rows of
+numbers of one length a float64 matrix; anything else stays a list or dict. A CSV's columns become
+numpy columns as the bindings hand tables over: strings as str, 'trial' and 'periods' as int64
+(the only integer columns the commands write), the rest float64. A JSON and its CSV are paired by
+the settings the CSV's first comment line repeats, so the files may have any names.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import pathlib
+
+import numpy as np
+
+from ._results import (BasinsResult, EnsembleResult, FrequencyResponseResult, PathResult, QuasipotentialCurveResult,
+                       QuasipotentialResult, QuasipotentialRun, Result, SysidResult)
+
+_INTEGER_COLUMNS = ("trial", "periods")
+# The first comment line of each command's CSV: "<tag>; settings: <JSON>".
+_CSV_TAGS = {"escape_mc trials": "escape_mc", "frequency_response": "frequency_response",
+             "quasipotential path": "quasipotential_path", "quasipotential curve": "quasipotential_curve"}
+
+
+def _is_number(e) -> bool:
+    return e is None or (isinstance(e, (int, float)) and not isinstance(e, bool))
+
+
+def _numeric_list(j) -> bool:
+    return isinstance(j, list) and len(j) > 0 and all(_is_number(e) for e in j) and any(e is not None for e in j)
+
+
+def from_json(j):
+    """A parsed JSON value as the bindings give it to Python (numpy for numeric arrays, NaN for null
+    inside one)."""
+    if isinstance(j, dict):
+        return {k: from_json(v) for k, v in j.items()}
+    if not isinstance(j, list):
+        return j
+    if _numeric_list(j):
+        if all(isinstance(e, int) for e in j):
+            return np.array(j, dtype=np.int64)
+        return np.array([math.nan if e is None else e for e in j], dtype=np.float64)
+    if j and all(_numeric_list(row) and len(row) == len(j[0]) for row in j):
+        return np.array([[math.nan if e is None else e for e in row] for row in j], dtype=np.float64)
+    return [from_json(e) for e in j]
+
+
+def _csv_header(path) -> tuple[str | None, dict | None]:
+    """The command and settings a CSV's first comment line names (None, None for another file)."""
+    with open(path, encoding="utf-8") as f:
+        first = f.readline().rstrip("\n")
+    if not first.startswith("# ") or "; settings: " not in first:
+        return None, None
+    tag, settings = first[2:].split("; settings: ", 1)
+    try:
+        return _CSV_TAGS.get(tag), json.loads(settings)
+    except json.JSONDecodeError:
+        return None, None
+
+
+def read_table(path) -> dict:
+    """A command's CSV as a dict of numpy columns ('#' comment lines skipped)."""
+    with open(path, encoding="utf-8") as f:
+        lines = [line.rstrip("\n") for line in f if not line.startswith("#") and line.strip()]
+    header = lines[0].split(",")
+    cells = list(zip(*[line.split(",") for line in lines[1:]])) if len(lines) > 1 else [()] * len(header)
+    columns = {}
+    for name, column in zip(header, cells):
+        try:
+            values = np.array(column, dtype=np.float64)
+        except ValueError:
+            columns[name] = np.array(column, dtype=str)
+            continue
+        columns[name] = values.astype(np.int64) if name in _INTEGER_COLUMNS else values
+    return columns
+
+
+def _partner(path: pathlib.Path, suffix: str, match) -> pathlib.Path | None:
+    """The file beside `path` with `suffix` for which match(file) holds, the likeliest names first."""
+    stem = path.stem
+    guesses = [path.with_suffix(suffix), path.with_name(stem.replace("summary", "trials") + suffix),
+               path.with_name(stem.replace("trials", "summary") + suffix)]
+    others = sorted(p for p in path.parent.glob("*" + suffix) if p not in guesses)
+    for candidate in guesses + others:
+        try:
+            if candidate.is_file() and match(candidate):
+                return candidate
+        except (OSError, ValueError, UnicodeDecodeError):
+            continue
+    return None
+
+
+def _json_settings(candidate):
+    if candidate.stat().st_size > 64 << 20:
+        return None
+    record = json.loads(candidate.read_text())
+    return record.get("settings") if isinstance(record, dict) else None
+
+
+def _kind_of(record: dict) -> str:
+    if "statistics" in record and "problem" in record:
+        return "escape_mc"
+    if "legend" in record and "fractions" in record:
+        return "basins"
+    if "folds" in record and "settings" in record:
+        return "frequency_response"
+    if "high_to_low" in record or "low_to_high" in record:
+        return "quasipotential"
+    if "analytic" in record and "input" in record:
+        return "sysid"
+    raise ValueError("not an output of escape_mc, basins, frequency_response, quasipotential or sysid")
+
+
+def _quasipotential(record: dict, path: pathlib.Path) -> QuasipotentialRun:
+    out = {k: v for k, v in record.items() if k not in ("high_to_low", "low_to_high", "curve")}
+    for direction in ("high_to_low", "low_to_high"):
+        if direction not in record:
+            continue
+        one = dict(record[direction])
+        paths = {}
+        for method, name in (one.get("path_csv") or {}).items():
+            file = pathlib.Path(name)
+            for candidate in (file, path.parent / file.name):  # as written, or moved with the JSON
+                if candidate.is_file():
+                    paths[method] = read_table(candidate)
+                    break
+        one.pop("path_csv", None)  # the files it names are read into paths
+        one["settings"] = record["settings"]
+        one["paths"] = paths
+        out[direction] = QuasipotentialResult(one)
+    if "curve" in record:
+        out["curve"] = QuasipotentialCurveResult(record["curve"])
+    return QuasipotentialRun(out)
+
+
+def _from_record(record: dict, path: pathlib.Path):
+    kind = _kind_of(record)
+    record = from_json(record)
+    if kind == "escape_mc":
+        csv = _partner(path, ".csv", lambda c: _csv_header(c) == ("escape_mc", json.loads(path.read_text())["settings"]))
+        if csv is not None:
+            record["trials"] = read_table(csv)
+        return EnsembleResult(record)
+    if kind == "frequency_response":
+        settings = json.loads(path.read_text())["settings"]
+        csv = _partner(path, ".csv", lambda c: _csv_header(c) == ("frequency_response", settings))
+        if csv is not None:
+            record["curve"] = read_table(csv)
+        return FrequencyResponseResult(record)
+    if kind == "basins":
+        name = record["labels"].get("file") if isinstance(record["labels"], dict) else None
+        npy = path.parent / name if name else path.with_suffix(".npy")
+        if not npy.is_file():
+            npy = path.with_suffix(".npy")
+        if npy.is_file():
+            record["labels"] = np.load(npy)
+        axes = record["axes"]
+        for key in ("x", "v"):  # x[j] = ((n-1-j) min + j max) / (n-1), as the command states
+            a, n = axes[key], int(axes[key]["n"])
+            j = np.arange(n)
+            record[key] = ((n - 1 - j) * a["min"] + j * a["max"]) / (n - 1)
+        return BasinsResult(record)
+    if kind == "quasipotential":
+        return _quasipotential(record, path)
+    return SysidResult(record)
+
+
+def load(path):
+    """Reads an output of the commands back as the Python API's result type.
+
+    escape_mc: its JSON summary (with the per-trial CSV found beside it, under 'trials') or its
+    CSV (with its summary when one is beside it) -> EnsembleResult, as run_ensemble returns.
+    basins: PREFIX.json or PREFIX.npy -> BasinsResult (labels, x, v), as basins returns.
+    frequency_response: its JSON or CSV -> FrequencyResponseResult (the CSV under 'curve').
+    quasipotential: PREFIX.json -> QuasipotentialRun, each direction a QuasipotentialResult (as
+    quasipotential returns, the paths read from their CSVs) and 'curve' a QuasipotentialCurveResult;
+    PREFIX_path_<direction>_<method>.csv -> PathResult; PREFIX_curve.csv -> QuasipotentialCurveResult.
+    sysid: its JSON -> SysidResult. The model of any of them: escapade.model_from_dict(result), or
+    Duffing(**result.settings.model) for a Duffing run (sysid, basins, quasipotential: result.model).
+    Raises ValueError for a file no command writes.
+    """
+    path = pathlib.Path(os.fspath(path))
+    suffix = path.suffix.lower()
+    if suffix == ".npy":
+        sidecar = path.with_suffix(".json")
+        if not sidecar.is_file():
+            raise ValueError(f"{path}: the basins labels need their sidecar {sidecar.name} beside them")
+        return _from_record(json.loads(sidecar.read_text()), sidecar)
+    if suffix == ".json":
+        record = json.loads(path.read_text())
+        if not isinstance(record, dict):
+            raise ValueError(f"{path}: not an output of escapade's commands")
+        try:
+            return _from_record(record, path)
+        except ValueError as e:
+            raise ValueError(f"{path}: {e}") from None
+    if suffix == ".csv":
+        kind, settings = _csv_header(path)
+        if kind is None:
+            raise ValueError(f"{path}: not a CSV of escapade's commands (its first line names no settings)")
+        table = read_table(path)
+        if kind in ("escape_mc", "frequency_response"):
+            summary = _partner(path, ".json", lambda c: _json_settings(c) == settings)
+            if summary is not None:
+                result = load(summary)
+                result["trials" if kind == "escape_mc" else "curve"] = table
+                return result
+            # The CSV alone: its settings and its table (the statistics need the summary).
+            return Result(settings=from_json(settings), **{"trials" if kind == "escape_mc" else "curve": table})
+        if kind == "quasipotential_curve":
+            return QuasipotentialCurveResult(dict(table, **from_json(settings)))
+        return PathResult(dict(from_json(settings), path=table))
+    raise ValueError(f"{path}: escapade's commands write .json, .csv and .npy files")
