@@ -1,0 +1,56 @@
+"""The examples/ scripts at small sizes, each checked for the physics it shows: the median escape
+falls as sigma rises (by more than its 95% intervals), the hardening beam's continued folds sit on
+single-term harmonic balance's, and a slow Ornstein-Uhlenbeck force escapes less than white noise
+of the same sigma while a fast one matches it."""
+import json
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+EXAMPLES = ROOT / "examples"
+
+
+def run(script, tmp_path, *args):
+    out = tmp_path / f"{script}.json"
+    r = subprocess.run([sys.executable, str(EXAMPLES / f"{script}.py"), *map(str, args), "--out", str(out)],
+                       capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    return json.loads(out.read_text())
+
+
+def test_sigma_study_median_falls_as_sigma_rises(tmp_path):
+    rec = run("sigma_study", tmp_path, "--sigmas", 0.0035, 0.008, "--trials", 48, "--periods", 2000)
+    low, high = rec["runs"]
+    assert low["median_reached"] and high["median_reached"]
+    # more noise, sooner escape: the intervals (Brookmeyer-Crowley, 95%) do not overlap
+    assert high["median_upper"] < low["median_lower"]
+    for r in rec["runs"]:
+        assert r["settings"]["seed"] == 1 and r["settings"]["version"] == rec["version"] and r["settings"]["scheme"]
+
+
+def test_hardening_beam_folds_are_harmonic_balances(tmp_path):
+    rec = run("hardening_beam", tmp_path)
+    folds, analytic = rec["folds"], rec["analytic_folds"]
+    assert rec["complete"] and set(folds) == {"jump-up", "jump-down"}
+    # hardening: the curve bends right, the jump-down fold above the jump-up one, past Omega = 1.05
+    assert folds["jump-down"] > folds["jump-up"] and folds["jump-down"] > 1.05
+    # single-term harmonic balance neglects the third harmonic, of relative size beta A^2 / 32 at
+    # amplitude A <= 0.75 here: its folds within 1e-3 in Omega
+    for name in folds:
+        assert folds[name] == pytest.approx(analytic[name], abs=1e-3)
+
+
+def test_filtered_noise_slow_ou_escapes_less_fast_ou_as_white(tmp_path):
+    rec = run("filtered_noise", tmp_path, "--sigma", 0.0065, "--tau-c", 0.02, 2.0, "--bandwidth", "--trials", 48,
+              "--periods", 600)
+    white, fast, slow = (r["statistics"] for r in rec["runs"])
+    assert [r["model"]["kind"] for r in rec["runs"]] == ["duffing", "duffing_ou", "duffing_ou"]
+    # tau_c -> 0 is white noise: medians inside each other's 95% intervals
+    m_w, m_f = white["median_escape_period"], fast["median_escape_period"]
+    assert m_f["lower"] <= m_w["value"] <= m_f["upper"] and m_w["lower"] <= m_f["value"] <= m_w["upper"]
+    # tau_c = 2: density 1 / (1 + (0.9 * 2)^2) = 0.24 of white's near the response: far fewer escapes
+    # (binomial sd of the escaped count at most sqrt(48) / 2 = 3.5; demand a gap of more than 5 sd)
+    assert white["escaped"] - slow["escaped"] > 18
