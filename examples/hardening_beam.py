@@ -1,5 +1,6 @@
 """A hardening beam (beta = +0.3): its frequency response bends to higher frequency, so its folds
-lie beyond Omega = 1.05, where the continuation follows the curve; compared with single-term
+lie beyond Omega = 1.05: the continuation, asked for [0.75, 1.05], follows the curve past the range
+while it has more than one orbit there (the JSON's 'covered'), to the fold; compared with single-term
 harmonic balance, and, with --trials, a small escape ensemble from its high-amplitude (resonant)
 orbit in the middle of the bistable range.
 
@@ -18,8 +19,8 @@ from _common import write_json
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--beta", type=float, default=0.3)
-    p.add_argument("--omega-min", type=float, default=0.9)
-    p.add_argument("--omega-max", type=float, default=1.3)
+    p.add_argument("--omega-min", type=float, default=0.75)
+    p.add_argument("--omega-max", type=float, default=1.05)
     p.add_argument("--sigma", type=float, default=0.004)
     p.add_argument("--trials", type=int, default=0, help="0: no escape ensemble")
     p.add_argument("--periods", type=int, default=2000)
@@ -30,11 +31,12 @@ def main(argv=None):
     beam = escapade.Duffing(beta=a.beta)
     fr = escapade.frequency_response(beam, omega_min=a.omega_min, omega_max=a.omega_max)
     folds = {f.name: f.Omega for f in fr.folds}
-    hb = escapade.harmonic_balance_folds(beam, omega_min=a.omega_min, omega_max=a.omega_max)
+    hb = escapade.harmonic_balance_folds(beam)  # its own search range, 0.3 to 2
     analytic = dict(zip(("jump-up", "jump-down") if a.beta > 0 else ("jump-down", "jump-up"), hb["omega"]))
     for name in sorted(folds):
         print(f"{name}: continued Omega = {folds[name]:.6f}, harmonic balance {analytic.get(name, float('nan')):.6f}")
     record = dict(version=escapade.__version__, model=beam.to_dict(), settings=fr.settings, complete=fr.complete,
+                  covered=fr.covered,
                   folds=folds, analytic_folds=analytic, analytic_method="single-term harmonic balance",
                   bistable_range=[min(folds.values()), max(folds.values())] if len(folds) == 2 else None)
     if a.trials and len(folds) == 2:

@@ -40,6 +40,7 @@ from ._api import (  # noqa: F401
     simulate_sweep,
     trial_protocol,
 )
+from . import plot  # noqa: F401  (matplotlib is imported only when a function draws)
 from ._load import load  # noqa: F401
 from ._results import (  # noqa: F401
     BasinsResult,

@@ -1,6 +1,9 @@
-"""Plots of escapade's results, one function per kind of figure of the paper. Each draws on the
-matplotlib Axes it is given from the arrays it is given (results of the library or the data
-files `python -m escapade reproduce` writes) and computes nothing itself."""
+"""Plots of escapade's results. ``draw(result_or_results, ax=None)`` makes the natural picture of
+any result (what ``python -m escapade plot FILE...`` writes): survival curves with bands for
+escape_mc runs, a basin map, a frequency response with its folds, escape paths, the barriers
+against frequency. The other functions draw one kind of panel of the paper's figures each, on the
+matplotlib Axes they are given, from the arrays they are given (results of the library or the data
+files `python -m escapade reproduce` writes), and compute nothing themselves."""
 from __future__ import annotations
 
 import numpy as np

@@ -35,8 +35,10 @@ def test_hardening_beam_folds_are_harmonic_balances(tmp_path):
     rec = run("hardening_beam", tmp_path)
     folds, analytic = rec["folds"], rec["analytic_folds"]
     assert rec["complete"] and set(folds) == {"jump-up", "jump-down"}
-    # hardening: the curve bends right, the jump-down fold above the jump-up one, past Omega = 1.05
-    assert folds["jump-down"] > folds["jump-up"] and folds["jump-down"] > 1.05
+    # hardening: the curve bends right, the jump-down fold above the jump-up one, past the
+    # requested upper end 1.05, which the continuation passed to reach it
+    assert folds["jump-down"] > folds["jump-up"] and folds["jump-down"] > rec["settings"]["upper"] == 1.05
+    assert rec["covered"][1] >= folds["jump-down"]
     # single-term harmonic balance neglects the third harmonic, of relative size beta A^2 / 32 at
     # amplitude A <= 0.75 here: its folds within 1e-3 in Omega
     for name in folds:
