@@ -156,8 +156,9 @@ def _from_record(record: dict, path: pathlib.Path):
         npy = path.parent / name if name else path.with_suffix(".npy")
         if not npy.is_file():
             npy = path.with_suffix(".npy")
-        if npy.is_file():
-            record["labels"] = np.load(npy)
+        if not npy.is_file():
+            raise ValueError(f"the basins labels {npy.name} are not beside their sidecar")
+        record["labels"] = np.load(npy)
         axes = record["axes"]
         for key in ("x", "v"):  # x[j] = ((n-1-j) min + j max) / (n-1), as the command states
             a, n = axes[key], int(axes[key]["n"])

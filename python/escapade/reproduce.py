@@ -50,7 +50,7 @@ PAPER_FIGURES = {
     "frequency_response": "Figs. 4 and 5 (analytic approximation; numerical continuation)",
     "basins_18hz": "Fig. 12 (basins at 18 Hz)",
     "basins_frequencies": "Fig. 16 (basins at several excitation frequencies)",
-    "trial_norm": "Fig. 13 (norm of the Poincare section of one Euler-Maruyama trial)",
+    "trial_norm": "Fig. 13 (norm of the Poincare section of one simulated trial)",
     "escape_vs_sigma": "Fig. 14 (median escape time against sigma); panel (b) in the form of Fig. 8",
     "survival_vs_sigma": "Fig. 15, right (simulated P_H(t) against sigma)",
     "survival_vs_frequency": "Fig. 18, right (simulated P_H(t) against frequency)",
@@ -575,30 +575,34 @@ def _section_points(t, x, v, period):
     return np.interp(ts, t, x), np.interp(ts, t, v)
 
 
-def _relaxation_ensemble(m, path, shooting, b, destination, count=6, reach=150):
+def _relaxation_ensemble(m, shooting, destination, count=6, reach=150, half_width=4e-3, n=9):
     """Noise-free trajectories from just past the escape path's boundary crossing on the
-    destination's side, on the phase-0 section: starts at the crossing plus 1e-3 to 4e-3 along the
-    path's last step (which leaves the start basin) and up to 1e-3 across it; a trajectory is kept
-    when its last section point lies nearer the destination attractor than the other one. Returns
-    (the kept trajectories' section points, how many were tried)."""
+    destination's side, on the phase-0 section: the basins (the library's, at the crossing's forcing
+    phase) of an n x n grid of half-width `half_width` around the crossing point tell the
+    destination's side; the `count` grid points nearest the crossing a grid step inside the
+    destination's basin start the trajectories (scipy's DOP853, from the crossing time). Returns (their section points,
+    the grid points in the destination's basin)."""
     cross = np.asarray(shooting["crossing_point"], float)
-    step = np.array([path["x"][-1] - path["x"][-2], path["v"][-1] - path["v"][-2]])
-    along = step / np.linalg.norm(step)
-    across = np.array([-along[1], along[0]])
-    points = {a["name"]: np.asarray(a["section_point"]) for a in b["attractors"]}
-    other = "high" if destination == "low" else "low"
     t0 = shooting["crossing_time"]
-    kept, tried = [], 0
-    for k in range(count):
-        start = cross + (1e-3 + 3e-3 * k / max(count - 1, 1)) * along + (1e-3 * ((k % 3) - 1)) * across
-        tried += 1
+    phase = float(np.mod(m.Omega * t0, 2 * np.pi))
+    b = escapade.basins(m, nx=n, nv=n, x_min=cross[0] - half_width, x_max=cross[0] + half_width,
+                        v_min=cross[1] - half_width, v_max=cross[1] + half_width, phase=phase, progress=False)
+    label = list(b["legend"]).index(destination)
+    inside = b["labels"] == label
+    # a grid step clear of the boundary: the point and its four neighbours in the destination's basin
+    core = inside.copy()
+    core[1:-1, 1:-1] &= inside[:-2, 1:-1] & inside[2:, 1:-1] & inside[1:-1, :-2] & inside[1:-1, 2:]
+    core[[0, -1], :] = False
+    core[:, [0, -1]] = False
+    vi, xj = np.nonzero(core)
+    starts = np.c_[b["x"][xj], b["v"][vi]]
+    starts = starts[np.argsort(np.hypot(*(starts - cross).T))][:count]
+    kept = []
+    for start in starts:
         xs, vs = _orbit(m, start, periods=reach, t0=t0, samples=64)
         ts = np.linspace(t0, t0 + reach * m.period, len(xs))
-        sx, sv = _section_points(ts, xs, vs, m.period)
-        end = np.array([sx[-1], sv[-1]])
-        if np.linalg.norm(end - points[destination]) < np.linalg.norm(end - points[other]):
-            kept.append((sx, sv))
-    return kept, tried
+        kept.append(_section_points(ts, xs, vs, m.period))
+    return kept, len(vi)
 
 
 def fig_escape_paths(ctx):
@@ -621,8 +625,11 @@ def fig_escape_paths(ctx):
         # The paper's ensemble from the saddle on: noise-free trajectories from just past the crossing
         # on the destination's side (along the path's last step, 1e-3 to 4e-3 beyond the boundary, a
         # little to either side of it), each kept only when it ends at the destination attractor.
-        relax, ends = _relaxation_ensemble(m, path, sh, b, "low" if direction == "high_to_low" else "high")
-        numbers[f"{direction} relaxations reaching the destination"] = f"{len(relax)} of {ends}"
+        relax, on_side = _relaxation_ensemble(m, sh, "low" if direction == "high_to_low" else "high")
+        numbers[f"{direction} relaxations"] = len(relax)
+        numbers[f"{direction} grid points a step inside the destination's basin"] = f"{on_side} of 81"
+        for k, (sx, sv) in enumerate(relax):
+            arrays[f"{direction}_relaxation_{k}"] = np.array([sx, sv])
         section = _section_points(path["t"], path["x"], path["v"], m.period)
         title = ("(a) high -> low" if col == 0 else "(b) low -> high") + \
             f": U = {q['barrier']:.4g} (direct minimisation {q['direct']['barrier']:.4g})"
@@ -668,7 +675,10 @@ def _fold_frequencies(count, jump_down, jump_up):
 
 def fig_quasipotential_frequency(ctx):
     name = "quasipotential_vs_frequency"
-    count = 24 if ctx.size_name == "paper" else 8
+    count = 24 if ctx.size_name == "paper" else 6
+    # quick: the direct minimisation on 128 points per period (U within about 1% of 256's near the
+    # folds, 0.1% at 18 Hz), at half the time
+    grid = 256 if ctx.size_name == "paper" else 128
     fr = escapade.frequency_response(model(), omega_min=0.75, omega_max=1.05, f_n=F_N, max_step=0.005)
     folds_n = {f["name"]: f["Omega"] for f in fr["folds"]}
     jump_down, jump_up = folds_n["jump-down"], folds_n["jump-up"]
@@ -679,7 +689,7 @@ def fig_quasipotential_frequency(ctx):
     for i, w in enumerate(omega):
         for direction in barriers:
             try:
-                barriers[direction][i] = escapade.quasipotential(model(w), direction, method="direct",
+                barriers[direction][i] = escapade.quasipotential(model(w), direction, method="direct", grid=grid,
                                                                  progress=False)["barrier"]
             except (ValueError, RuntimeError) as e:  # too near a fold for the minimisation: a gap
                 failures.append(f"{direction} at Omega={w:.5f}: {e}")
@@ -723,7 +733,7 @@ def fig_quasipotential_frequency(ctx):
     arrays = dict(omega=omega, f_hz=f_hz, high_to_low=barriers["high_to_low"], low_to_high=barriers["low_to_high"],
                   folds_omega=np.array([jump_down, jump_up]))
     settings = dict(count=count, f_n=F_N, placement="Chebyshev nodes between the continued folds (densest near them)",
-                    **_quasipotential_settings())
+                    **_quasipotential_settings(), direct_grid=grid)
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers,
                                              monte_carlo_fits={f"{w:g}": fit for w, fit in mc_fits.items()},
                                              failures=failures))
@@ -763,11 +773,15 @@ def _grid_words(grid):
 
 
 def _monte_carlo_barriers(ctx):
-    """One Monte Carlo U per frequency: the weighted fit of log lambda against 1/sigma^2 over every
-    sigma this run simulated at that frequency (at least two with escapes), {Omega: fit}."""
+    """One Monte Carlo U per frequency: the weighted fit of log lambda against 1/sigma^2 over the
+    sigma study's points this run simulated there (the rate figure's sigma: the paper's range and
+    its small-noise extension; at least two with escapes), {Omega: fit}. The single-sigma runs of
+    the frequency figures are left out, so that 18 Hz has the rate figure's U."""
+    study = {round(x, 12) for x in ctx.size["sigmas"]} | {round(x, 12) for x, _ in ctx.rate_sigmas()}
     by_omega = {}
     for (w, sg, _), r in ctx.ensembles.items():
-        by_omega.setdefault(w, []).append((sg, r["statistics"]["escape_rate"]))
+        if sg in study:
+            by_omega.setdefault(w, []).append((sg, r["statistics"]["escape_rate"]))
     fits = {}
     for w, runs in sorted(by_omega.items()):
         sig = np.array([x for x, _ in runs])
@@ -784,14 +798,16 @@ def _barrier_table(ctx):
     fits = _monte_carlo_barriers(ctx)
     if not fits:
         return []
+    study = {round(x, 12) for x in ctx.size["sigmas"]} | {round(x, 12) for x, _ in ctx.rate_sigmas()}
     lines = ["## The barrier U high -> low, one Monte Carlo value per frequency", "",
-             "The Monte Carlo U is the weighted fit of log lambda = log C - U / sigma^2 over every sigma simulated "
-             "at that frequency in this run; frequencies with fewer than two sigma with escapes have none.", "",
+             "The Monte Carlo U is the weighted fit of log lambda = log C - U / sigma^2 over the sigma study's "
+             "points simulated at that frequency in this run (the rate figure's sigma); frequencies with fewer than "
+             "two such sigma with escapes have none.", "",
              "| Omega | f (Hz) | sigma simulated | U Monte Carlo [95%] | U minimum action |", "| --- | --- | --- | --- | --- |"]
     for w, fit in fits.items():
         u_min = escapade.quasipotential(model(w), "high_to_low", method="direct", progress=False)["barrier"] \
             if abs(w - 0.9) > 1e-12 else ctx.minimum_action_barrier()
-        n = sum(1 for (ww, _, _) in ctx.ensembles if ww == w)
+        n = sum(1 for (ww, sg, _) in ctx.ensembles if ww == w and sg in study)
         lines.append(f"| {w:g} | {w * F_N:g} | {n} | {fit['barrier']:.4g} [{fit['lower']:.4g}, {fit['upper']:.4g}] "
                      f"| {u_min:.4g} |")
     return lines + [""]

@@ -157,3 +157,59 @@ def test_the_barriers_against_frequency_cross_the_bistable_range_as_in_the_paper
     # The frequencies lie inside the continuation's folds.
     n = meta["numbers"]
     assert n["jump-down (Hz)"] < d["f_hz"].min() and d["f_hz"].max() < n["jump-up (Hz)"]
+
+
+def test_the_ensemble_from_the_saddle_goes_to_the_destination(out):
+    """The grey trajectories start just past the crossing on the destination's side (the library's
+    basins say which side): each ends on the destination attractor, integrated by scipy and
+    compared with the orbit escapade.attractors finds."""
+    d, meta = data(out, "escape_paths")
+    a = escapade.attractors(escapade.Duffing())["attractors"]
+    for direction, destination in (("high_to_low", "low"), ("low_to_high", "high")):
+        assert meta["numbers"][f"{direction} relaxations"] == 6
+        point = np.asarray(a[destination]["section_point"])
+        for k in range(6):
+            x, v = d[f"{direction}_relaxation_{k}"]
+            assert np.hypot(x[-1] - point[0], v[-1] - point[1]) < 0.05, (direction, k)
+
+
+def test_the_barriers_cover_both_folds_and_cross_near_jump_up(out):
+    """The caption's claim: escape from the high attractor is the easier one except very near
+    jump-up, where the low attractor's barrier vanishes into the fold."""
+    d, meta = data(out, "quasipotential_vs_frequency")
+    n = meta["numbers"]
+    width = n["jump-up (Hz)"] - n["jump-down (Hz)"]
+    # both ends within 2% of the bistable range of their fold
+    assert d["f_hz"].min() - n["jump-down (Hz)"] < 0.02 * width
+    assert n["jump-up (Hz)"] - d["f_hz"].max() < 0.02 * width
+    assert d["high_to_low"][0] < d["low_to_high"][0] and d["high_to_low"][-1] > d["low_to_high"][-1]
+    crossover = n["crossover: high->low exceeds low->high from (Hz)"]
+    assert n["jump-up (Hz)"] - 0.25 * width < crossover < n["jump-up (Hz)"]
+
+
+def test_report_names_the_paper_figures_and_one_monte_carlo_barrier_at_18hz(out):
+    report = (out / "report.md").read_text()
+    for name in reproduce.FIGURES:
+        assert f"Paper: {reproduce.PAPER_FIGURES[name]}." in report, name
+    rows = [line for line in report.splitlines() if line.startswith("| 0.9 | 18 |")]
+    assert len(rows) == 1  # one Monte Carlo U at 18 Hz
+    # the same fit as the rate figure's, over the same ensembles
+    _, rate = data(out, "log_rate_vs_inverse_sigma2")
+    assert f"{rate['numbers']['U (fit, all sigma)']:.4g} [" in rows[0]
+
+
+@pytest.mark.parametrize("name", ["trial_norm", "escape_vs_frequency", "log_rate_vs_inverse_sigma2",
+                                  "frequency_response"])
+def test_only_counts_the_monte_carlo_its_figures_run(name, tmp_path):
+    """The bar's total for --only NAME is the work NAME itself runs: the planned points are the
+    ensembles the figure made."""
+    ctx = reproduce.Context(tmp_path, "quick", progress=False)
+    ctx.plan([name])
+    import matplotlib
+    matplotlib.use("Agg")
+    if name == "frequency_response":
+        assert ctx.planned_trial_periods() == 0
+        return
+    reproduce.FIGURES[name](ctx)
+    assert set(ctx.ensembles) == ctx.planned
+    assert ctx.planned_trial_periods() == ctx.overall_done
