@@ -258,6 +258,7 @@ def _frequency_response_result(ax, fr):
     frequency_response(ax, c[p], c["amplitude"], c["stability"] == "stable",
                        folds=[(f["name"], f[p], f["first_harmonic_amplitude"]) for f in fr["folds"]],
                        label="period-1 orbits", f_n=fr["settings"].get("f_n", F_N))
+    ax.set_ylim(0, 1.15 * np.nanmax(c["amplitude"]))  # room above the jump-down fold's label
     if p == "Omega":
         hz_axis(ax, fr["settings"].get("f_n", F_N))
     else:
@@ -273,15 +274,25 @@ def _basins_result(ax, b):
     ax.legend(handles=handles, fontsize=8, loc="upper right", framealpha=0.9)
 
 
+def _on_section(p, Omega):
+    """A path's points at the phase-0 times inside it (linear interpolation between its steps)."""
+    t, period = np.asarray(p["t"]), 2 * np.pi / Omega
+    ts = np.arange(np.ceil(t[0] / period), np.floor(t[-1] / period) + 1) * period
+    return np.interp(ts, t, p["x"]), np.interp(ts, t, p["v"])
+
+
 def _paths(ax, directions):
-    """Minimum-action paths in the (x, v) plane, from their start attractor to the crossing."""
+    """Minimum-action paths in the (x, v) plane from their start attractor to the crossing: the
+    continuous path faint, its phase-0 section points (once a period) joined, as the paper draws it."""
     for q in directions:
         colour = DIRECTION_COLOURS.get(q["direction"], "k")
-        for method, style in (("shooting", "-"), ("direct", ":")):
+        for method, style in (("shooting", "-"), ("direct", "--")):
             if method in q.get("paths", {}):
                 p = q["paths"][method]
-                ax.plot(p["x"], p["v"], style, color=colour, lw=0.6,
-                        label=f"{q['direction']} ({method}), U = {q[method]['barrier']:.4g}")
+                ax.plot(p["x"], p["v"], "-", color=colour, lw=0.3, alpha=0.25)
+                x, v = _on_section(p, q["Omega"])
+                ax.plot(x, v, style + ".", color=colour, lw=1.0, ms=3,
+                        label=f"{q['direction']} ({method}, once a period), U = {q[method]['barrier']:.4g}")
         for name, key, marker in (("start", "start", "o"), ("saddle", "saddle", "X")):
             if isinstance(q.get(key), dict) and "section_point" in q[key]:
                 ax.plot(*q[key]["section_point"][:2], marker, color="white", mec="k", ms=9, ls="none")
