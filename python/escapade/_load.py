@@ -174,7 +174,8 @@ def load(path):
     """Reads an output of the commands back as the Python API's result type.
 
     escape_mc: its JSON summary (with the per-trial CSV found beside it, under 'trials') or its
-    CSV (with its summary when one is beside it) -> EnsembleResult, as run_ensemble returns.
+    CSV (with its summary when one is beside it; alone, its statistics recomputed from the rows
+    and problem, interrupted and wall_seconds None) -> EnsembleResult, as run_ensemble returns.
     basins: PREFIX.json or PREFIX.npy -> BasinsResult (labels, x, v), as basins returns.
     frequency_response: its JSON or CSV -> FrequencyResponseResult (the CSV under 'curve').
     quasipotential: PREFIX.json -> QuasipotentialRun, each direction a QuasipotentialResult (as
@@ -210,8 +211,17 @@ def load(path):
                 result = load(summary)
                 result["trials" if kind == "escape_mc" else "curve"] = table
                 return result
-            # The CSV alone: its settings and its table (the statistics need the summary).
-            return Result(settings=from_json(settings), **{"trials" if kind == "escape_mc" else "curve": table})
+            if kind == "frequency_response":  # the CSV alone: its settings and its points
+                return Result(settings=from_json(settings), curve=table)
+            # escape_mc's CSV alone: the statistics recomputed from its rows as escape_mc computes
+            # them; what only the summary holds (the problem, interrupted, the wall time) is None.
+            from . import _core
+
+            s = from_json(settings)
+            statistics = _core.escape_statistics(list(table["outcome"]), table["periods"], tail_start=s["tail_start"],
+                                                 horizon=s["periods"], bin_size=min(50, s["trials"]), seed=s["seed"])
+            return EnsembleResult(settings=s, problem=None, statistics=statistics, interrupted=None,
+                                  wall_seconds=None, trials=table)
         if kind == "quasipotential_curve":
             return QuasipotentialCurveResult(dict(table, **from_json(settings)))
         return PathResult(dict(from_json(settings), path=table))

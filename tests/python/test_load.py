@@ -28,7 +28,7 @@ def mc_files(tmp_path_factory):
     return files
 
 
-def test_escape_mc_json_and_csv_load_as_run_ensemble_returns(mc_files, paper_model):
+def test_escape_mc_json_and_csv_load_as_run_ensemble_returns(mc_files, paper_model, tmp_path):
     summary, rows, sigma = mc_files[0]
     loaded = escapade.load(summary)
     assert type(loaded) is escapade.EnsembleResult
@@ -42,6 +42,12 @@ def test_escape_mc_json_and_csv_load_as_run_ensemble_returns(mc_files, paper_mod
     # The CSV alone finds its summary by the settings it repeats.
     from_csv = escapade.load(rows)
     _same({k: v for k, v in from_csv.items()}, {k: v for k, v in loaded.items()})
+    # Without its summary the CSV still gives the statistics, recomputed from its rows.
+    alone = tmp_path / "alone.csv"
+    alone.write_text(rows.read_text())
+    lone = escapade.load(alone)
+    assert lone.problem is None
+    _same(dict(lone.statistics), dict(loaded.statistics))
     assert escapade.model_from_dict(loaded) == paper_model.replace()
     back = pickle.loads(pickle.dumps(loaded))
     assert type(back) is escapade.EnsembleResult and back.statistics.escape_rate == loaded.statistics.escape_rate
