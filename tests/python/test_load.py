@@ -144,4 +144,10 @@ def test_plot_draws_each_runs_kaplan_meier_with_its_band(mc_files, tmp_path):
     r = subprocess.run([sys.executable, "-m", "escapade", "plot", *[str(s) for s, _, _ in mc_files], "--out",
                         str(tmp_path / "survival.png")], capture_output=True, text=True, timeout=120, cwd=ROOT)
     assert r.returncode == 0, r.stderr
-    assert (tmp_path / "survival.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    png = (tmp_path / "survival.png").read_bytes()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    # its metadata names the runs' seed and scheme
+    from PIL import Image
+    described = json.loads(Image.open(tmp_path / "survival.png").text["Description"])
+    assert [r["sigma"] for r in described["results"]] == [s for _, _, s in mc_files]
+    assert all(r["seed"] == 3 and r["scheme"] == "ou-strang" for r in described["results"])
