@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on the paper's defaults: set up, build, run escape_mc (Omega = 0.9, sigma = 0.0045,
-# 200 trials x 5000 periods, dt = 1e-4, from the high attractor); outputs go to out/.
+# 200 trials x 5000 periods, ou-strang at 128 steps a period, from the high attractor); outputs go
+# to out/.
 # Extra arguments go to escape_mc (try --help).
 set -euo pipefail
 cd "$(dirname "$0")/.."
