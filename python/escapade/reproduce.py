@@ -711,7 +711,7 @@ def fig_quasipotential_frequency(ctx):
                     color="g", capsize=3, lw=1)
     ax.set_xlim(jump_down * F_N - 0.15, jump_up * F_N + 0.15)
     ax.set_title("Quasipotential barriers across the bistable range", fontsize=10)
-    ax.legend(fontsize=8, loc="lower right")  # the empty corner: near jump-up both barriers lie above 1e-5
+    ax.legend(fontsize=8, loc="lower right")  # off the curves: the high barrier rises to the right
     fig.tight_layout()
     diff = barriers["high_to_low"] - barriers["low_to_high"]
     crossover = None
