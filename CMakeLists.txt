@@ -101,7 +101,8 @@ add_library(escapade STATIC
   src/sysid/trial_protocol.cpp
   src/io/atomic_file.cpp
   src/io/npy.cpp
-  src/io/records.cpp)
+  src/io/records.cpp
+  src/rare/rare_event.cpp)
 add_library(escapade::escapade ALIAS escapade)
 target_link_libraries(escapade PUBLIC escapade::core OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
   PRIVATE NLopt::nlopt SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
@@ -110,6 +111,8 @@ target_link_libraries(escapade PUBLIC escapade::core OpenMP::OpenMP_CXX nlohmann
 # --- command line ---------------------------------------------------------------------------------
 add_executable(escape_mc src/cli/escape_mc.cpp)
 target_link_libraries(escape_mc PRIVATE escapade::escapade CLI11::CLI11)
+add_executable(escape_rate src/cli/escape_rate.cpp)
+target_link_libraries(escape_rate PRIVATE escapade::escapade CLI11::CLI11)
 add_executable(frequency_response src/cli/frequency_response.cpp)
 target_link_libraries(frequency_response PRIVATE escapade::escapade CLI11::CLI11)
 add_executable(sysid src/cli/sysid.cpp)
@@ -142,10 +145,10 @@ include(CMakePackageConfigHelpers)
 set(ESCAPADE_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Escapade")
 install(TARGETS escapade_core escapade EXPORT EscapadeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS escape_mc frequency_response basins sysid quasipotential RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS escape_mc escape_rate frequency_response basins sysid quasipotential RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # A pip install carries the commands inside the package, where its console scripts find them.
 if(SKBUILD AND NOT SKBUILD_STATE STREQUAL "editable")
-  install(TARGETS escape_mc frequency_response basins sysid quasipotential RUNTIME DESTINATION escapade/bin
+  install(TARGETS escape_mc escape_rate frequency_response basins sysid quasipotential RUNTIME DESTINATION escapade/bin
           COMPONENT python)
 endif()
 install(DIRECTORY include/escapade DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

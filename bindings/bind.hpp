@@ -17,6 +17,7 @@ void bind_orbits(py::module_& m);
 void bind_basins(py::module_& m);
 void bind_sysid(py::module_& m);
 void bind_quasipotential(py::module_& m);
+void bind_rare(py::module_& m);
 
 // f(ModelTag<S>{}) for every shipped model.
 template <class F>

@@ -14,4 +14,5 @@ PYBIND11_MODULE(_core, m) {
   bind_basins(m);
   bind_sysid(m);
   bind_quasipotential(m);
+  bind_rare(m);
 }

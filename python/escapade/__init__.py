@@ -38,6 +38,7 @@ from ._api import (  # noqa: F401
     simulate_sweep,
     trial_protocol,
 )
+from ._rare import RareEventResult, rare_event_rate  # noqa: F401
 from ._results import (  # noqa: F401
     BasinsResult,
     EnsembleResult,

@@ -154,3 +154,20 @@ def barrier_fit(sigma: Sequence[float], rate: Sequence[float], *, rate_low: Opti
                 confidence: float = 0.95) -> Record:
     """{barrier, lower, upper, standard_error, confidence, log_prefactor, chi_square, dof,
     sigma_window, fit}."""
+
+# --- rare events (adaptive multilevel splitting) ---------------------------------------------------
+
+def rare_event_rate(model: Model, sigma: float, *, score: str = "quasipotential", replicas: int = 200, kill: int = 10,
+                    runs: int = 10, dt: float = 0.0, steps_per_period: int = 128, scheme: str = "ou-strang",
+                    seed: int = 1, threads: int = 0, start: str = "high", start_level: float = 1.0, burn_in: int = -1,
+                    first_run: int = 0, max_iterations: int = 10000000, max_periods: int = 10000000,
+                    capture_radius: float = 0.0, divergence_bound: float = 10.0, progress: Progress = None) -> Record:
+    """escape_rate's summary: settings {version, method, model, period, sigma, scheme, dt_requested,
+    steps_per_period_requested, dt_eff, steps_per_period, seed, rng, start, score, start_level,
+    replicas, kill, runs, first_run, burn_in, max_iterations, max_steps}, problem, start_set {rule,
+    covariance, covariance_source, saddle_quasipotential}, rate {rate_per_period, value,
+    standard_error, lower, upper, confidence, runs}, probability, excursion_rate (each {value,
+    standard_error, lower, upper, confidence, runs}), iterations, trajectories, steps,
+    steps_integrated, runs (per run: rate_per_period, probability, excursion_rate, exits,
+    exposure_periods, fail_periods, reactive_periods, iterations, trajectories, steps, reached,
+    extinct, cancelled), interrupted, wall_seconds."""

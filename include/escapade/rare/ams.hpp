@@ -1,0 +1,437 @@
+#pragma once
+// Adaptive multilevel splitting (AMS) for a Markov chain: the probability p that an excursion
+// started just outside a set A reaches a set B before it returns to A, and the A -> B rate built
+// on it. Header-only and generic over the chain (the concept below), so that the oscillator's
+// section-to-section chain and an exactly solvable Ornstein-Uhlenbeck chain run the same code.
+//
+// Estimator (Cerou & Guyader 2007, "Adaptive multilevel splitting for rare event analysis"; the
+// generalised form with ties, unbiased for any score: Brehier, Gazeau, Goudenege, Lelievre &
+// Rousset 2016, "Unbiasedness of some generalized adaptive multilevel splitting algorithms";
+// trajectory-adaptive form for rates, TAMS: Lestang, Ragone, Brehier, Herbert & Bouchet 2018):
+//   N replicas run from their start points until they enter A or B; a replica's score is the
+//   maximum of xi over its steps (+inf once in B). Iteration j: the level z_j is the k-th smallest
+//   replica score; all K_j >= k replicas with score <= z_j are killed, and each restarts from a
+//   survivor drawn uniformly, copied up to the first step where the survivor's xi exceeded z_j,
+//   with fresh noise afterwards. Stop when z_j = +inf (at least N - k + 1 replicas in B) or when
+//   every replica is at the level (extinction, p_hat = 0). Then
+//       p_hat = prod_j (1 - K_j / N) * (replicas in B) / N,    E[p_hat] = p for any score xi.
+// Rate (Cerou, Guyader, Lelievre & Pommier 2011, J. Chem. Phys. 134, 054108): a direct run from
+// the start point measures nu, the rate at which the chain leaves A, and tau_fail, the mean length
+// of an excursion that returns to A; excursions are independent trials, so the mean first passage
+// is T = (1/p - 1)/nu + (1/nu - tau_fail) + tau_reac and the rate 1/T, tau_reac the mean length of
+// the replicas that reached B. Its error comes from independent runs, never from one run.
+//
+// Requirements on a chain type C (c a const C, y a C::State):
+//
+// | expression                     | meaning                                                         |
+// | ------------------------------ | --------------------------------------------------------------- |
+// | C::State                       | a value type: one point of the chain                            |
+// | C::lanes                       | int: chains a block advances together                           |
+// | C::Block(c, key)               | a block of lanes whose noise is keyed by the 64-bit key         |
+// | b.start(l, id, y)              | lane l runs chain `id` from y; its noise is a function of       |
+// |                                | (key, id, steps since this start) only                          |
+// | b.advance()                    | one step of every lane                                          |
+// | b.state(l)                     | C::State: lane l's point                                        |
+// | c.start_point()                | C::State: where the direct run starts (in A)                    |
+// | c.region(y)                    | Region: in A, in B, failed (diverged: ends as not reaching B)   |
+// | c.score(y)                     | double xi(y): grows from A toward B                             |
+#include "escapade/core/progress.hpp"
+#include "escapade/core/rng/normal_stream.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace escapade {
+
+enum class Region : std::uint8_t { none = 0, start = 1, target = 2, failed = 3 };
+
+struct AmsSettings {
+  int replicas = 200;                // N
+  int kill = 10;                     // k: replicas killed (at least) per iteration
+  int runs = 10;                     // independent runs: the error bar
+  std::uint64_t seed = 1;
+  std::uint32_t first_run = 0;       // runs first_run .. first_run + runs - 1 (split a study over machines)
+  std::int64_t burn_in = 100;        // steps of the direct run before exits count
+  std::int64_t max_iterations = 10'000'000;
+  std::int64_t max_steps = 10'000'000;  // per excursion: one not ended by then stops (counts as not in B)
+  int threads = 0;                   // OpenMP threads over runs (0: the default); results do not depend on it
+};
+
+// The keys of a run's noise: the direct run (tag 0) and every iteration of the splitting (tag 1,
+// iteration 0 the initial excursions), mixed from (seed, run, tag, iteration) by SplitMix64's
+// finaliser; a branch's own noise is then keyed by its replica index and counted from its branch point.
+inline std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+inline std::uint64_t splitting_key(std::uint64_t seed, std::uint32_t run, std::uint32_t tag, std::uint64_t iteration) {
+  std::uint64_t h = splitmix64(seed);
+  h = splitmix64(h ^ (std::uint64_t(run) << 32 | tag));
+  return splitmix64(h ^ iteration);
+}
+
+// One run: the direct part (nu, tau_fail) and the splitting (p, tau_reac), and their rate.
+struct AmsRun {
+  std::uint32_t run = 0;
+  double probability = 0.0;      // p_hat
+  double excursion_rate = 0.0;   // nu: exits from A per step of the direct run
+  double fail_steps = 0.0;       // tau_fail
+  double reactive_steps = 0.0;   // tau_reac (0 when none reached B)
+  double rate = 0.0;             // 1 / T, per step
+  std::int64_t exits = 0, exposure = 0;  // of the direct run (exposure: lane-steps counted)
+  std::int64_t iterations = 0;
+  std::int64_t trajectories = 0;  // excursions run: N initial plus every branch
+  std::int64_t steps = 0;         // chain steps, direct run and splitting together
+  int reached = 0;                // replicas in B at the end
+  bool extinct = false;
+  bool cancelled = false;
+};
+
+// A mean over independent runs with its standard error and the 95% interval mean +- t se
+// (Student's t with runs - 1 degrees of freedom).
+struct RunMean {
+  double value = 0.0, standard_error = 0.0, lower = 0.0, upper = 0.0;
+  int runs = 0;
+};
+
+inline double student_t975(int dof) {
+  static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                             2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                             2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (dof < 1) return std::numeric_limits<double>::infinity();
+  if (dof <= 30) return t[dof - 1];
+  return 1.96 + 2.4 / dof;  // within 0.2% of the quantile beyond 30
+}
+
+inline RunMean run_mean(const std::vector<double>& x) {
+  RunMean m;
+  m.runs = int(x.size());
+  if (x.empty()) return m;
+  double sum = 0.0;
+  for (double v : x) sum += v;
+  m.value = sum / double(x.size());
+  double ss = 0.0;
+  for (double v : x) ss += (v - m.value) * (v - m.value);
+  m.standard_error = x.size() > 1 ? std::sqrt(ss / double(x.size() - 1) / double(x.size())) : std::numeric_limits<double>::infinity();
+  const double h = student_t975(m.runs - 1) * m.standard_error;
+  m.lower = std::max(0.0, m.value - h);
+  m.upper = m.value + h;
+  return m;
+}
+
+struct AmsResult {
+  std::vector<AmsRun> runs;  // by run index
+  RunMean probability, excursion_rate, rate;
+  std::int64_t iterations = 0, trajectories = 0, steps = 0;
+  bool cancelled = false;
+};
+
+inline void validate(const AmsSettings& s) {
+  if (s.replicas < 2) throw std::invalid_argument("replicas must be at least 2");
+  if (s.kill < 1 || s.kill >= s.replicas) throw std::invalid_argument("kill must be in 1 .. replicas - 1");
+  if (s.runs < 1) throw std::invalid_argument("runs must be at least 1");
+  if (std::uint64_t(s.first_run) + std::uint64_t(s.runs) > (std::uint64_t(1) << 32))
+    throw std::invalid_argument("run indices must fit in 32 bits");
+  if (s.burn_in < 0) throw std::invalid_argument("burn-in must be >= 0 steps");
+  if (s.max_iterations < 1 || s.max_steps < 1) throw std::invalid_argument("max iterations and max steps must be >= 1");
+  if (s.threads < 0 || s.threads > 4096) throw std::invalid_argument("threads must be in 0 .. 4096 (0: all)");
+}
+
+namespace detail {
+
+template <class C>
+struct Excursion {
+  std::vector<typename C::State> states;  // states[0] the start point
+  std::vector<double> scores;             // xi at each state; +inf in B, -inf at the final point in A
+  double score = -std::numeric_limits<double>::infinity();  // max of scores
+  bool reached = false;
+  std::int64_t length() const { return std::int64_t(states.size()) - 1; }
+};
+
+template <class C>
+void append(const C& c, Excursion<C>& e, const typename C::State& y, Region r) {
+  const double xi = r == Region::target ? std::numeric_limits<double>::infinity()
+                    : r == Region::none ? c.score(y)
+                                        : -std::numeric_limits<double>::infinity();
+  e.states.push_back(y);
+  e.scores.push_back(xi);
+  e.score = std::max(e.score, xi);
+  e.reached = r == Region::target;
+}
+
+// Runs the excursions `which` on from their last state until each enters A or B, fails or reaches
+// max_steps, lanes taking the next excursion as they free up. Excursion i's noise is keyed by
+// (key, i), so the result does not depend on which lane ran it.
+template <class C>
+void extend(const C& c, std::uint64_t key, std::vector<Excursion<C>>& ex, const std::vector<int>& which,
+            std::int64_t max_steps, std::int64_t& steps) {
+  constexpr int L = C::lanes;
+  typename C::Block block(c, key);
+  int lane_of[L];
+  std::size_t next = 0;
+  int running = 0;
+  auto take = [&](int l) {
+    lane_of[l] = -1;
+    while (next < which.size()) {
+      const int i = which[next++];
+      Excursion<C>& e = ex[i];
+      // Only a point outside A and B runs on (a start point may already lie in B, or have failed).
+      if (c.region(e.states.back()) != Region::none) continue;
+      block.start(l, std::uint32_t(i), e.states.back());
+      lane_of[l] = i;
+      ++running;
+      return;
+    }
+  };
+  for (int l = 0; l < L; ++l) take(l);
+  while (running > 0) {
+    block.advance();
+    for (int l = 0; l < L; ++l) {
+      if (lane_of[l] < 0) continue;
+      ++steps;
+      Excursion<C>& e = ex[lane_of[l]];
+      const typename C::State y = block.state(l);
+      const Region r = c.region(y);
+      append(c, e, y, r);
+      if (r != Region::none || e.length() >= max_steps) {
+        --running;
+        take(l);
+      }
+    }
+  }
+}
+
+// A uniform index below n for replica i of an iteration: the resampling stream of its key.
+inline int uniform_index(std::uint64_t key, std::uint32_t i, int n) {
+  const auto w = philox_block(key, i, Stream::resampling, 0);
+  return int((std::uint64_t(w[0]) * std::uint64_t(n)) >> 32);
+}
+
+}  // namespace detail
+
+// The direct run of one AMS run: C::lanes chains from the start point; after burn_in steps each
+// first step outside A (not in B) is an exit, recorded as an excursion's start point, until
+// `count` are recorded. A lane that reaches B or fails restarts at the start point (with its
+// burn-in again) under a new chain id.
+template <class C>
+struct ExitSample {
+  std::vector<typename C::State> points;
+  std::int64_t exits = 0, exposure = 0, steps = 0;
+  std::int64_t returned = 0;  // excursions that came back to A, and their total length
+  double returned_steps = 0.0;
+};
+
+template <class C>
+ExitSample<C> sample_exits(const C& c, std::uint64_t key, int count, std::int64_t burn_in, std::int64_t max_steps,
+                           const Progress* progress = nullptr) {
+  constexpr int L = C::lanes;
+  ExitSample<C> out;
+  typename C::Block block(c, key);
+  std::uint32_t id[L];
+  std::int64_t age[L], out_since[L];
+  bool inside[L];
+  std::uint32_t next_id = 0;
+  auto restart = [&](int l) {
+    id[l] = next_id++;
+    block.start(l, id[l], c.start_point());
+    age[l] = 0;
+    inside[l] = true;
+    out_since[l] = -1;
+  };
+  for (int l = 0; l < L; ++l) restart(l);
+  while (int(out.points.size()) < count) {
+    if (out.steps >= max_steps || (progress && progress->cancelled())) break;
+    block.advance();
+    for (int l = 0; l < L && int(out.points.size()) < count; ++l) {
+      ++out.steps;
+      ++age[l];
+      const bool counting = age[l] > burn_in;
+      out.exposure += counting;
+      const typename C::State y = block.state(l);
+      const Region r = c.region(y);
+      if (r == Region::target || r == Region::failed) {
+        restart(l);
+      } else if (r == Region::start) {
+        if (!inside[l] && out_since[l] >= 0) {
+          ++out.returned;
+          out.returned_steps += double(age[l] - out_since[l]);
+        }
+        inside[l] = true;
+        out_since[l] = -1;
+      } else if (inside[l]) {
+        inside[l] = false;
+        if (counting) {
+          ++out.exits;
+          out.points.push_back(y);
+          out_since[l] = age[l];
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The splitting alone: the probability that excursions from `starts` (one per replica, outside A)
+// reach B before A, with run index `run` of the settings' seed keying the noise.
+struct AmsSplit {
+  double probability = 0.0;
+  double reactive_steps = 0.0;  // mean length of the replicas in B at the end
+  std::int64_t iterations = 0, trajectories = 0, steps = 0;
+  int reached = 0;
+  bool extinct = false, cancelled = false;
+};
+
+template <class C>
+AmsSplit ams_splitting(const C& c, const std::vector<typename C::State>& starts, const AmsSettings& s, std::uint32_t run,
+                       const Progress* progress = nullptr) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const int n = int(starts.size());
+  if (n != s.replicas) throw std::invalid_argument("the splitting needs one start point per replica");
+  AmsSplit out;
+  const std::size_t count = std::size_t(n);
+  std::vector<detail::Excursion<C>> ex(count);
+  std::vector<int> all(count);
+  for (int i = 0; i < n; ++i) {
+    all[std::size_t(i)] = i;
+    detail::append(c, ex[std::size_t(i)], starts[std::size_t(i)], c.region(starts[std::size_t(i)]));
+  }
+  detail::extend(c, splitting_key(s.seed, run, 1, 0), ex, all, s.max_steps, out.steps);
+  out.trajectories = n;
+
+  double log_p = 0.0;
+  std::vector<double> sorted(count);
+  std::vector<int> killed, survivors;
+  for (std::int64_t j = 1;; ++j) {
+    if (progress && progress->cancelled()) {
+      out.cancelled = true;
+      return out;
+    }
+    for (int i = 0; i < n; ++i) sorted[std::size_t(i)] = ex[std::size_t(i)].score;
+    std::nth_element(sorted.begin(), sorted.begin() + (s.kill - 1), sorted.end());
+    const double level = sorted[std::size_t(s.kill - 1)];
+    if (level == inf || j > s.max_iterations) break;
+    killed.clear();
+    survivors.clear();
+    for (int i = 0; i < n; ++i) (ex[std::size_t(i)].score <= level ? killed : survivors).push_back(i);
+    out.iterations = j;
+    if (survivors.empty()) {
+      out.extinct = true;
+      break;
+    }
+    log_p += std::log1p(-double(killed.size()) / double(n));
+    const std::uint64_t key = splitting_key(s.seed, run, 1, std::uint64_t(j));
+    for (int i : killed) {
+      const int pick = survivors[std::size_t(detail::uniform_index(key, std::uint32_t(i), int(survivors.size())))];
+      const detail::Excursion<C>& parent = ex[std::size_t(pick)];
+      std::size_t cut = 0;
+      while (!(parent.scores[cut] > level)) ++cut;
+      detail::Excursion<C>& e = ex[std::size_t(i)];
+      e.states.assign(parent.states.begin(), parent.states.begin() + std::ptrdiff_t(cut + 1));
+      e.scores.assign(parent.scores.begin(), parent.scores.begin() + std::ptrdiff_t(cut + 1));
+      e.score = *std::max_element(e.scores.begin(), e.scores.end());
+      e.reached = e.scores.back() == inf;
+    }
+    detail::extend(c, key, ex, killed, s.max_steps, out.steps);
+    out.trajectories += std::int64_t(killed.size());
+  }
+  double reactive = 0.0;
+  for (const auto& e : ex)
+    if (e.reached) {
+      ++out.reached;
+      reactive += double(e.length());
+    }
+  out.probability = out.extinct ? 0.0 : std::exp(log_p) * double(out.reached) / double(n);
+  out.reactive_steps = out.reached > 0 ? reactive / out.reached : 0.0;
+  return out;
+}
+
+// One AMS run (run index `run` of the settings' seed): the direct run, then the splitting.
+template <class C>
+AmsRun ams_run(const C& c, const AmsSettings& s, std::uint32_t run, const Progress* progress = nullptr) {
+  AmsRun out;
+  out.run = run;
+  const ExitSample<C> sample = sample_exits(c, splitting_key(s.seed, run, 0, 0), s.replicas, s.burn_in, s.max_steps, progress);
+  out.steps = sample.steps;
+  out.exits = sample.exits;
+  out.exposure = sample.exposure;
+  if (progress && progress->cancelled()) {
+    out.cancelled = true;
+    return out;
+  }
+  if (int(sample.points.size()) < s.replicas)
+    throw std::runtime_error("the direct run left the start set A only " + std::to_string(sample.points.size()) +
+                             " times in " + std::to_string(sample.steps) + " steps: enlarge A's level or lower the replicas");
+  out.excursion_rate = double(sample.exits) / double(sample.exposure);
+  out.fail_steps = sample.returned > 0 ? sample.returned_steps / double(sample.returned) : 0.0;
+  const AmsSplit split = ams_splitting(c, sample.points, s, run, progress);
+  out.probability = split.probability;
+  out.reactive_steps = split.reactive_steps;
+  out.iterations = split.iterations;
+  out.trajectories = split.trajectories;
+  out.steps += split.steps;
+  out.reached = split.reached;
+  out.extinct = split.extinct;
+  out.cancelled = split.cancelled;
+  if (out.probability > 0.0) {
+    // T = (1/p - 1)/nu + (1/nu - tau_fail) + tau_reac
+    const double mfpt = 1.0 / (out.excursion_rate * out.probability) - out.fail_steps + out.reactive_steps;
+    out.rate = 1.0 / mfpt;
+  }
+  return out;
+}
+
+// Independent runs over OpenMP threads, each result in its run's slot: the same bits for any
+// thread count. `progress` counts finished runs and stops them at their next iteration when cancelled.
+template <class C>
+AmsResult ams_rate(const C& c, const AmsSettings& s, Progress* progress = nullptr) {
+  validate(s);
+  AmsResult r;
+  r.runs.resize(std::size_t(s.runs));
+  if (progress) progress->total = s.runs;
+  std::string error;
+#if defined(_OPENMP)
+  const int threads = std::max(1, std::min(s.runs, s.threads > 0 ? s.threads : omp_get_max_threads()));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+#endif
+  for (int i = 0; i < s.runs; ++i) {
+    try {
+      r.runs[std::size_t(i)] = ams_run(c, s, s.first_run + std::uint32_t(i), progress);
+    } catch (const std::exception& e) {
+#if defined(_OPENMP)
+#pragma omp critical(escapade_ams_error)
+#endif
+      error = e.what();
+      if (progress) progress->cancel = true;
+    }
+    if (progress) progress->add(1);
+  }
+  if (!error.empty()) throw std::runtime_error(error);
+  std::vector<double> p, nu, rate;
+  for (const AmsRun& run : r.runs) {
+    r.cancelled = r.cancelled || run.cancelled;
+    r.iterations += run.iterations;
+    r.trajectories += run.trajectories;
+    r.steps += run.steps;
+    if (run.cancelled) continue;
+    p.push_back(run.probability);
+    nu.push_back(run.excursion_rate);
+    rate.push_back(run.rate);
+  }
+  r.probability = run_mean(p);
+  r.excursion_rate = run_mean(nu);
+  r.rate = run_mean(rate);
+  return r;
+}
+
+}  // namespace escapade

@@ -1,0 +1,70 @@
+#pragma once
+// Escape rates between the periodic attractors of a forced oscillator at small noise, by adaptive
+// multilevel splitting (escapade/rare/ams.hpp states the estimator and its references) on the
+// phase-0 section-to-section chain: one chain step is one forcing period of the run's scheme
+// (the Monte Carlo's LaneStepper and LaneBlock, the same noise generator), so escapes are decided
+// as escape_mc decides them (first section point in the destination's capture ball) and the rate
+// is per forcing period, comparable with escape_mc's.
+//
+// The start set A = {x : 1/2 (x - x_A)^T Sigma^-1 (x - x_A) < start_level sigma^2} on the section,
+// Sigma the covariance per unit sigma^2 of the linearised noise around the start orbit at phase 0:
+// the quadratic quasipotential's matrix. For a plane model with velocity noise it is the periodic
+// Lyapunov solution (orbit_frame); for any other model the covariance of section points of a
+// direct run, keyed by the seed. The target B is the destination's capture ball.
+// Scores on the section: "quasipotential", the quadratic quasipotential over sigma^2 (the default);
+// "distance", 1 - |x - x_B| / |x_A - x_B| (plain Euclidean distance to the destination).
+#include "escapade/core/progress.hpp"
+#include "escapade/core/sde/steppers.hpp"
+#include "escapade/mc/escape_problem.hpp"
+#include "escapade/rare/ams.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace escapade {
+
+struct RareEventSettings {
+  double sigma = 0.003;
+  std::int64_t steps_per_period = 128;
+  double dt = 0.0;  // > 0: instead, dt_eff = T / round(T / dt)
+  std::string scheme = "ou-strang";
+  std::string score = "quasipotential";  // or "distance"
+  double start_level = 1.0;  // A's level of the quadratic quasipotential, in units of sigma^2
+  std::int64_t burn_in = -1;  // periods of the direct run before exits count (-1: three relaxation times)
+  AmsSettings ams;  // its burn_in is set from the one above
+};
+
+// "quasipotential, distance"; std::invalid_argument unless `name` is one of them.
+const char* score_names();
+void check_score(const std::string& name);
+
+template <class S>
+struct RareEventResult {
+  AmsResult ams;                     // rates and excursion rates per forcing period
+  StepGrid grid;
+  Eigen::Matrix<double, S::dim, S::dim> covariance;  // Sigma at phase 0, per unit sigma^2
+  std::string covariance_source;     // "periodic-lyapunov" or "direct-run"
+  double saddle_quasipotential = 0.0;  // 1/2 dx^T Sigma^-1 dx at the saddle's section point (an estimate of U)
+  std::int64_t burn_in = 0;          // periods
+  double seconds = 0.0;
+};
+
+// Throws std::invalid_argument on settings no run could use (sigma not positive, an unknown scheme
+// or score, a level not positive, bad splitting settings).
+template <class S>
+void validate(const RareEventSettings& settings, const S& model);
+
+// `progress` counts finished runs; cancelled, the runs stop at their next iteration (result.ams.cancelled).
+template <class S>
+RareEventResult<S> rare_event_rate(const EscapeProblem<S>& problem, const RareEventSettings& settings,
+                                   Progress* progress = nullptr);
+
+// escape_rate's summary, the one record of a splitting run (Python gets the same keys):
+// {"settings", "problem", "start_set", "rate", "probability", "excursion_rate", "iterations",
+//  "trajectories", "steps", "runs", "interrupted", "wall_seconds"}; rates per forcing period.
+template <class S>
+nlohmann::json rare_event_summary(const EscapeProblem<S>& problem, const RareEventSettings& settings,
+                                  const RareEventResult<S>& result);
+
+}  // namespace escapade

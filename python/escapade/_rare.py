@@ -1,0 +1,65 @@
+"""Rare escapes: escape rates by adaptive multilevel splitting (escape_rate), with a progress bar
+and a result object like run_ensemble's."""
+from __future__ import annotations
+
+from . import _core
+from ._progress import progress_callback
+from ._results import Result
+
+DEFAULT_SCHEME, DEFAULT_STEPS = "ou-strang", 128
+SCORES = ("quasipotential", "distance")
+
+
+class RareEventResult(Result):
+    """escape_rate's summary: 'settings' (model, sigma, scheme, grid, seed, score, replicas, kill,
+    runs, start_level, burn_in, version), 'problem', 'start_set', 'rate' {rate_per_period, value,
+    standard_error, lower, upper, confidence, runs}, 'probability', 'excursion_rate', 'iterations',
+    'trajectories', 'steps' (periods stepped), 'runs' (one record per independent run),
+    'interrupted', 'wall_seconds'. Rates are per forcing period."""
+
+    def summary(self) -> str:
+        s, r = self["settings"], self["rate"]
+        return (f"sigma={s['sigma']:g}, start {s['start']}, score {s['score']}: rate {r['value']:.4g} per period "
+                f"[95% CI {r['lower']:.4g}, {r['upper']:.4g}], p {self['probability']['value']:.3g}, "
+                f"{r['runs']} runs, {self['wall_seconds']:.1f} s")
+
+    @property
+    def relative_error(self) -> float:
+        """The rate's standard error over its value (inf when the rate is 0)."""
+        r = self["rate"]
+        return r["standard_error"] / r["value"] if r["value"] else float("inf")
+
+
+def rare_event_rate(model, sigma, *, score="quasipotential", replicas=200, kill=10, runs=10, dt=None,
+                    steps_per_period=None, scheme=DEFAULT_SCHEME, seed=1, threads=0, start="high", start_level=1.0,
+                    burn_in=-1, first_run=0, max_iterations=10_000_000, max_periods=10_000_000, capture_radius=0.0,
+                    divergence_bound=10.0, progress=None):
+    """The escape rate of the noisy model from one attractor to the other by adaptive multilevel
+    splitting (Cerou & Guyader 2007; TAMS, Lestang et al. 2018), as the escape_rate command.
+
+    The chain is the phase-0 section map of `scheme` on its step grid (default ou-strang, 128
+    steps per period, as run_ensemble): escapes are decided as run_ensemble decides them. A is the
+    set where the quadratic quasipotential around the start orbit is below start_level sigma^2;
+    the rate is the excursion rate from A (a direct run) times the probability p of reaching the
+    destination's capture ball before A (the splitting, `replicas` replicas, `kill` killed per
+    iteration), with the reactive and return times' correction; its interval comes from `runs`
+    independent runs. score: "quasipotential" (default) or "distance" (Euclidean, to the
+    destination); the estimate does not depend on it, its variance does.
+
+    Returns a RareEventResult (escape_rate's JSON keys). Raises ValueError on bad arguments,
+    KeyboardInterrupt on Ctrl-C (its .result holds the finished runs' summary).
+    """
+    if dt is not None and steps_per_period is not None:
+        raise ValueError("give dt or steps_per_period, not both")
+    dt, steps = (float(dt), 0) if dt is not None else (0.0, DEFAULT_STEPS if steps_per_period is None else steps_per_period)
+    with progress_callback(progress, f"splitting sigma={sigma:g}", "run") as cb:
+        try:
+            return RareEventResult(_core.rare_event_rate(
+                model, sigma, score=score, replicas=replicas, kill=kill, runs=runs, dt=dt, steps_per_period=steps,
+                scheme=scheme, seed=seed, threads=threads, start=start, start_level=start_level, burn_in=burn_in,
+                first_run=first_run, max_iterations=max_iterations, max_periods=max_periods,
+                capture_radius=capture_radius, divergence_bound=divergence_bound, progress=cb))
+        except KeyboardInterrupt as e:
+            if isinstance(getattr(e, "result", None), dict):
+                e.result = RareEventResult(e.result)
+            raise

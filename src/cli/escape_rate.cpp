@@ -1,0 +1,109 @@
+// escape_rate: the escape rate of a noisy periodically forced oscillator from one of its two
+// periodic attractors to the other by adaptive multilevel splitting, at noise levels where direct
+// Monte Carlo (escape_mc) would need too many periods. Defaults: the Duffing model at Omega = 0.9,
+// the validated large-step scheme, start on the high-amplitude attractor, the quasipotential score.
+#include "common.hpp"
+#include "escapade/core/sde/schemes.hpp"
+#include "escapade/io/atomic_file.hpp"
+#include "escapade/rare/rare_event.hpp"
+#include "escapade/version.hpp"
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+using namespace escapade;
+
+namespace {
+
+template <class S>
+int run(int argc, char** argv) {
+  S model;
+  RareEventSettings settings;
+  StartAttractor start = StartAttractor::high;
+  double capture_radius = 0.0, divergence_bound = 10.0;
+  std::string json_path = "escape_rate_summary.json";
+  bool progress = true;
+  cli::Frequency frequency;
+
+  CLI::App app{"escape_rate " + std::string(version) + ": escape rate of " + S::equation +
+               "\nbetween its periodic attractors by adaptive multilevel splitting on the phase-0 section "
+               "(Cerou-Guyader; rate = excursion rate x probability of reaching the destination first; "
+               "error from independent runs)."};
+  app.option_defaults()->always_capture_default();
+  cli::add_model_options(app, model);
+  cli::add_frequency_options(app, frequency);
+  cli::add_number(app, "--sigma", settings.sigma, "noise intensity");
+  app.add_option("--scheme", settings.scheme, "SDE scheme: " + scheme_names());
+  auto* steps = cli::add_number(app, "--steps-per-period", settings.steps_per_period, "steps per forcing period");
+  auto* dt = cli::add_number(app, "--dt", settings.dt, "time step instead, rounded to a whole number of steps per period")
+                 ->excludes(steps);
+  app.add_option("--score", settings.score, std::string("score function: ") + score_names());
+  cli::add_number(app, "--start-level", settings.start_level,
+                  "the start set A: quadratic quasipotential below this many sigma^2");
+  cli::add_number(app, "--replicas", settings.ams.replicas, "replicas per run (N)");
+  cli::add_number(app, "--kill", settings.ams.kill, "replicas killed per iteration (k)");
+  cli::add_number(app, "--runs", settings.ams.runs, "independent runs (the error bar)");
+  cli::add_number(app, "--first-run", settings.ams.first_run, "index of the first run (to split a study over machines)");
+  cli::add_number(app, "--burn-in", settings.burn_in, "periods of the direct run before exits count (-1: three relaxation times)");
+  cli::add_number(app, "--max-iterations", settings.ams.max_iterations, "iterations a run may take at most");
+  cli::add_number(app, "--max-periods", settings.ams.max_steps, "periods an excursion (or the direct run) may take at most");
+  cli::add_number(app, "--seed", settings.ams.seed, "seed of the counter-based noise");
+  cli::add_number(app, "--threads", settings.ams.threads, "OpenMP threads over the runs (0: all)");
+  std::map<std::string, StartAttractor> starts{{"high", StartAttractor::high}, {"low", StartAttractor::low}};
+  app.add_option("--start", start, "start attractor")->transform(CLI::CheckedTransformer(starts, CLI::ignore_case));
+  cli::add_number(app, "--capture-radius", capture_radius, "radius of the destination's capture ball (0: the largest safe one)");
+  cli::add_number(app, "--divergence-bound", divergence_bound, "|x| at a section crossing past which a trajectory has diverged");
+  app.add_option("--json", json_path, "JSON summary output");
+  app.add_flag("!--no-progress", progress, "no progress line on stderr");
+  app.set_version_flag("--version", std::string(version));
+  int exit_code = 0;
+  if (!cli::parse(app, argc, argv, "escape_rate", exit_code)) return exit_code;
+  if (dt->count() > 0) settings.steps_per_period = 0;
+
+  cli::apply_frequency(frequency, model);
+  validate(settings, model);
+  check_outputs({json_path}, {"--json"}, cli::model_inputs(app));
+  const EscapeProblem<S> problem = make_escape_problem(model, start, capture_radius, divergence_bound);
+  if (!problem.capture_check.safe)
+    std::fprintf(stderr, "escape_rate: warning: capture radius %g is not safe: a sampled point ended %.3g from the destination\n",
+                 problem.detector.destination.radius, problem.capture_check.worst_distance);
+  AtomicFile json(json_path);  // an unwritable path fails now, before the run
+
+  cli::catch_stop_signals();
+  Progress p;
+  RareEventResult<S> result;
+  {
+    const cli::Watcher watcher(p, progress);
+    result = rare_event_rate(problem, settings, &p);
+  }
+  const nlohmann::json summary = rare_event_summary(problem, settings, result);
+  json.stream() << summary.dump(2) << "\n";
+  json.commit();
+
+  const AmsResult& r = result.ams;
+  std::printf("escape_rate %s: %s, Omega = %g, sigma = %g, %s, %lld steps/period, seed %llu, score %s\n", version, S::kind,
+              model.Omega, settings.sigma, settings.scheme.c_str(), (long long)result.grid.steps_per_period,
+              (unsigned long long)settings.ams.seed, settings.score.c_str());
+  std::printf("start %s; A: quadratic quasipotential < %g sigma^2 (Sigma from %s; at the saddle %.4g, U/sigma^2 about %.3g)\n",
+              to_string(start), settings.start_level, result.covariance_source.c_str(), result.saddle_quasipotential,
+              result.saddle_quasipotential / (settings.sigma * settings.sigma));
+  std::printf("%d runs x %d replicas (kill %d): %lld iterations, %lld trajectories, %lld periods stepped%s\n", r.rate.runs,
+              settings.ams.replicas, settings.ams.kill, (long long)r.iterations, (long long)r.trajectories, (long long)r.steps,
+              r.cancelled ? " (interrupted: the estimates use the finished runs)" : "");
+  std::printf("excursion rate from A %.4g per period [95%% CI %.4g, %.4g]\n", r.excursion_rate.value, r.excursion_rate.lower,
+              r.excursion_rate.upper);
+  std::printf("probability of reaching the destination first %.4g [95%% CI %.4g, %.4g]\n", r.probability.value,
+              r.probability.lower, r.probability.upper);
+  std::printf("escape rate %.4g per period [95%% CI %.4g, %.4g] (relative standard error %.2g)\n", r.rate.value, r.rate.lower,
+              r.rate.upper, r.rate.value > 0 ? r.rate.standard_error / r.rate.value : 0.0);
+  std::printf("wrote %s in %.1f s\n", json_path.c_str(), result.seconds);
+  return r.cancelled ? std::max(cli::stop_exit_code(), 130) : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return cli::main_for_system(argc, argv, "escape_rate",
+                              [&](auto tag) { return run<typename decltype(tag)::type>(argc, argv); });
+}

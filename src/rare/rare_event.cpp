@@ -1,0 +1,246 @@
+#include "escapade/rare/rare_event.hpp"
+
+#include "escapade/core/sde/lane_block.hpp"
+#include "escapade/io/records.hpp"
+#include "escapade/version.hpp"
+#include "escapade/core/sde/schemes.hpp"
+#include "escapade/mc/ensemble.hpp"
+#include "escapade/models/registry.hpp"
+#include "escapade/quasipotential/quasipotential.hpp"
+
+#include <Eigen/LU>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace escapade {
+
+const char* score_names() { return "quasipotential, distance"; }
+
+void check_score(const std::string& name) {
+  if (name != "quasipotential" && name != "distance")
+    throw std::invalid_argument("unknown score '" + name + "' (escapade has " + score_names() + ")");
+}
+
+namespace {
+
+// The run's step grid and scheme as the Monte Carlo takes them.
+EnsembleSettings ensemble_settings(const RareEventSettings& s) {
+  EnsembleSettings e;
+  e.sigma = s.sigma;
+  e.steps_per_period = s.steps_per_period;
+  e.dt = s.dt;
+  e.scheme = s.scheme;
+  e.seed = s.ams.seed;
+  return e;
+}
+
+// The section-to-section chain of an escape problem: one step is one forcing period of the
+// stepper (a LaneBlock: the Monte Carlo's noise, keyed by (key, chain id, period since start)).
+template <class Stepper, class S>
+class SectionChain {
+ public:
+  using State = typename S::State;
+  using Matrix = Eigen::Matrix<double, S::dim, S::dim>;
+  static constexpr int lanes = noise_lanes;
+
+  SectionChain(const Stepper& stepper, const EscapeProblem<S>& problem, const Matrix& metric, double level, bool distance)
+      : stepper_(stepper), problem_(problem), metric_(metric), level_(level), distance_(distance),
+        start_(problem.start_orbit().y0), span_((problem.detector.destination.center - start_).norm()) {}
+
+  class Block {
+   public:
+    Block(const SectionChain& c, std::uint64_t key) : block_(c.stepper_, key) {}
+    void start(int l, std::uint32_t id, const State& y) { block_.start(l, id, y, 0); }
+    void advance() { block_.advance_period(); }
+    State state(int l) const { return block_.state(l); }
+
+   private:
+    LaneBlock<Stepper, lanes> block_;
+  };
+
+  State start_point() const { return start_; }
+  // The quadratic quasipotential over sigma^2, 1/2 dx^T (sigma^2 Sigma)^-1 dx.
+  double quadratic(const State& y) const {
+    const State d = y - start_;
+    return 0.5 * d.dot(metric_ * d);
+  }
+  Region region(const State& y) const {
+    if (problem_.detector.destination.contains(y)) return Region::target;
+    if (problem_.detector.diverged(y)) return Region::failed;
+    return quadratic(y) < level_ ? Region::start : Region::none;
+  }
+  double score(const State& y) const {
+    return distance_ ? 1.0 - (y - problem_.detector.destination.center).norm() / span_ : quadratic(y);
+  }
+
+ private:
+  const Stepper& stepper_;
+  const EscapeProblem<S>& problem_;
+  Matrix metric_;
+  double level_;
+  bool distance_;
+  State start_;
+  double span_;
+};
+
+template <class S, class F>
+void with_stepper(const S& model, const StepGrid& grid, const RareEventSettings& s, F&& f) {
+  with_lanes(model, [&](const auto& lanes) {
+    using L = std::decay_t<decltype(lanes)>;
+    for_each_scheme([&](auto tag) {
+      using Tag = decltype(tag);
+      if (s.scheme == Tag::name) f(LaneStepper<typename Tag::template type<L>>(lanes, grid, s.sigma));
+    });
+  });
+}
+
+// The covariance of section points of a direct run from the start orbit (after the burn-in), per
+// unit sigma^2: Sigma for a model the periodic Lyapunov solution does not cover.
+template <class Stepper, class S>
+Eigen::Matrix<double, S::dim, S::dim> direct_covariance(const Stepper& stepper, const EscapeProblem<S>& problem,
+                                                         double sigma, std::uint64_t seed, std::int64_t burn_in) {
+  using State = typename S::State;
+  constexpr int L = noise_lanes;
+  LaneBlock<Stepper, L> block(stepper, splitting_key(seed, ~0u, 2, 0));
+  const State x0 = problem.start_orbit().y0;
+  for (int l = 0; l < L; ++l) block.start(l, std::uint32_t(l), x0);
+  Eigen::Matrix<double, S::dim, S::dim> c = Eigen::Matrix<double, S::dim, S::dim>::Zero();
+  const std::int64_t samples = 4000;
+  for (std::int64_t p = 0; p < burn_in + samples; ++p) {
+    block.advance_period();
+    if (p < burn_in) continue;
+    for (int l = 0; l < L; ++l) {
+      const State d = block.state(l) - x0;
+      c += d * d.transpose();
+    }
+  }
+  return c / (double(samples * L) * sigma * sigma);
+}
+
+}  // namespace
+
+template <class S>
+void validate(const RareEventSettings& s, const S& model) {
+  if (!(s.sigma > 0.0) || !std::isfinite(s.sigma)) throw std::invalid_argument("sigma must be positive and finite");
+  check_score(s.score);
+  if (!(s.start_level > 0.0) || !std::isfinite(s.start_level))
+    throw std::invalid_argument("the start level must be positive (A: quadratic quasipotential below level x sigma^2)");
+  if (s.burn_in < -1) throw std::invalid_argument("burn-in must be >= 0 periods (-1: three relaxation times)");
+  AmsSettings a = s.ams;
+  a.burn_in = 0;
+  validate(a);
+  validate(ensemble_settings(s), model);  // sigma, grid and scheme as the Monte Carlo checks them
+}
+
+template <class S>
+RareEventResult<S> rare_event_rate(const EscapeProblem<S>& problem, const RareEventSettings& s, Progress* progress) {
+  validate(s, problem.model);
+  const auto t0 = std::chrono::steady_clock::now();
+  RareEventResult<S> r;
+  r.grid = step_grid(ensemble_settings(s), problem.model);
+  // Three relaxation times of the start orbit's slowest Floquet mode, as escape_mc's tail.
+  const double mu = std::abs(problem.start_orbit().multipliers[0]);
+  r.burn_in = s.burn_in >= 0 ? s.burn_in : std::int64_t(std::ceil(3.0 / -std::log(std::min(mu, 1.0 - 1e-9))));
+  AmsSettings a = s.ams;
+  a.burn_in = r.burn_in;
+  with_stepper(problem.model, r.grid, s, [&](const auto& stepper) {
+    using Stepper = std::decay_t<decltype(stepper)>;
+    r.covariance_source = "direct-run";
+    bool done = false;
+    if constexpr (S::dim == 2) {
+      try {
+        r.covariance = orbit_frame(noisy_system(problem.model), problem.start_orbit().y0, 0.0).sigma;
+        r.covariance_source = "periodic-lyapunov";
+        done = true;
+      } catch (const std::invalid_argument&) {
+      }
+    }
+    if (!done) r.covariance = direct_covariance(stepper, problem, s.sigma, s.ams.seed, r.burn_in);
+    const auto metric = (r.covariance.inverse() / (s.sigma * s.sigma)).eval();
+    const SectionChain<Stepper, S> chain(stepper, problem, metric, s.start_level, s.score == "distance");
+    r.saddle_quasipotential = chain.quadratic(problem.attractors.saddle.y0) * s.sigma * s.sigma;
+    r.ams = ams_rate(chain, a, progress);
+  });
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+namespace {
+nlohmann::json mean_json(const RunMean& m, double scale = 1.0) {
+  return {{"value", number(m.value * scale)}, {"standard_error", number(m.standard_error * scale)},
+          {"lower", number(m.lower * scale)}, {"upper", number(m.upper * scale)}, {"confidence", 0.95}, {"runs", m.runs}};
+}
+}  // namespace
+
+template <class S>
+nlohmann::json rare_event_summary(const EscapeProblem<S>& p, const RareEventSettings& s, const RareEventResult<S>& r) {
+  const AmsSettings& a = s.ams;
+  nlohmann::json settings = {
+      {"version", version},
+      {"method", "splitting"},
+      {"model", to_json(p.model)},
+      {"period", period(p.model)},
+      {"sigma", s.sigma},
+      {"scheme", s.scheme},
+      {"dt_requested", s.dt},
+      {"steps_per_period_requested", s.steps_per_period},
+      {"dt_eff", r.grid.dt},
+      {"steps_per_period", r.grid.steps_per_period},
+      {"seed", a.seed},
+      {"rng", "philox4x32-10 as escape_mc's, seed replaced by splitmix64(seed, run, tag, iteration), trial by the replica; "
+              "survivors drawn from stream 1"},
+      {"start", to_string(p.start)},
+      {"score", s.score},
+      {"start_level", s.start_level},
+      {"replicas", a.replicas},
+      {"kill", a.kill},
+      {"runs", a.runs},
+      {"first_run", a.first_run},
+      {"burn_in", r.burn_in},
+      {"max_iterations", a.max_iterations},
+      {"max_steps", a.max_steps}};
+  nlohmann::json cov = nlohmann::json::array();
+  for (int i = 0; i < S::dim; ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int j = 0; j < S::dim; ++j) row.push_back(r.covariance(i, j));
+    cov.push_back(row);
+  }
+  nlohmann::json runs = nlohmann::json::array();
+  for (const AmsRun& x : r.ams.runs)
+    runs.push_back({{"run", x.run}, {"rate_per_period", x.rate}, {"probability", x.probability},
+                    {"excursion_rate", x.excursion_rate}, {"exits", x.exits}, {"exposure_periods", x.exposure},
+                    {"fail_periods", x.fail_steps}, {"reactive_periods", x.reactive_steps}, {"iterations", x.iterations},
+                    {"trajectories", x.trajectories}, {"steps", x.steps}, {"reached", x.reached}, {"extinct", x.extinct},
+                    {"cancelled", x.cancelled}});
+  nlohmann::json rate = mean_json(r.ams.rate);
+  rate["rate_per_period"] = rate["value"];
+  return {{"settings", settings},
+          {"problem", to_json(p)},
+          {"start_set",
+           {{"rule", "section point with 1/2 dx^T Sigma^-1 dx < start_level sigma^2 around the start attractor"},
+            {"covariance", cov},
+            {"covariance_source", r.covariance_source},
+            {"saddle_quasipotential", r.saddle_quasipotential}}},
+          {"rate", rate},
+          {"probability", mean_json(r.ams.probability)},
+          {"excursion_rate", mean_json(r.ams.excursion_rate)},
+          {"iterations", r.ams.iterations},
+          {"trajectories", r.ams.trajectories},
+          {"steps", r.ams.steps},
+          {"steps_integrated", r.ams.steps * r.grid.steps_per_period},
+          {"runs", runs},
+          {"interrupted", r.ams.cancelled},
+          {"wall_seconds", r.seconds}};
+}
+
+#define ESCAPADE_INSTANTIATE(M)                                            \
+  template void validate<M>(const RareEventSettings&, const M&);          \
+  template RareEventResult<M> rare_event_rate<M>(const EscapeProblem<M>&, const RareEventSettings&, Progress*); \
+  template nlohmann::json rare_event_summary<M>(const EscapeProblem<M>&, const RareEventSettings&, const RareEventResult<M>&);
+ESCAPADE_MODELS(ESCAPADE_INSTANTIATE)
+#undef ESCAPADE_INSTANTIATE
+
+}  // namespace escapade
