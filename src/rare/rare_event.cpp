@@ -212,6 +212,7 @@ nlohmann::json rare_event_summary(const EscapeProblem<S>& p, const RareEventSett
   for (const AmsRun& x : r.ams.runs)
     runs.push_back({{"run", x.run}, {"rate_per_period", x.rate}, {"probability", x.probability},
                     {"excursion_rate", x.excursion_rate}, {"exits", x.exits}, {"exposure_periods", x.exposure},
+                    {"direct_returned", x.direct_returned}, {"direct_reactive", x.direct_reactive},
                     {"fail_periods", x.fail_steps}, {"reactive_periods", x.reactive_steps}, {"iterations", x.iterations},
                     {"trajectories", x.trajectories}, {"steps", x.steps}, {"reached", x.reached}, {"extinct", x.extinct},
                     {"cancelled", x.cancelled}});

@@ -15,11 +15,13 @@
 //   with fresh noise afterwards. Stop when z_j = +inf (at least N - k + 1 replicas in B) or when
 //   every replica is at the level (extinction, p_hat = 0). Then
 //       p_hat = prod_j (1 - K_j / N) * (replicas in B) / N,    E[p_hat] = p for any score xi.
-// Rate (Cerou, Guyader, Lelievre & Pommier 2011, J. Chem. Phys. 134, 054108): a direct run from
-// the start point measures nu, the rate at which the chain leaves A, and tau_fail, the mean length
-// of an excursion that returns to A; excursions are independent trials, so the mean first passage
-// is T = (1/p - 1)/nu + (1/nu - tau_fail) + tau_reac and the rate 1/T, tau_reac the mean length of
-// the replicas that reached B. Its error comes from independent runs, never from one run.
+// Rate (reactive flux; Cerou, Guyader, Lelievre & Pommier 2011, J. Chem. Phys. 134, 054108): a
+// direct run from the start point measures nu, the rate at which the chain leaves A per step. In
+// the quasi-stationary state (the exponential tail escape_mc fits) a fraction p of the exits is
+// reactive and arrives in B a duration tau later, when the surviving mass has decayed by
+// exp(-lambda tau); so the escape rate solves lambda = nu p E[exp(lambda tau)], tau over the
+// replicas in B at the end (lambda ~ nu p when lambda tau is small). Its error comes from
+// independent runs, never from one run.
 //
 // Requirements on a chain type C (c a const C, y a C::State):
 //
@@ -81,15 +83,16 @@ inline std::uint64_t splitting_key(std::uint64_t seed, std::uint32_t run, std::u
   return splitmix64(h ^ iteration);
 }
 
-// One run: the direct part (nu, tau_fail) and the splitting (p, tau_reac), and their rate.
+// One run: the direct part (nu) and the splitting (p, the reactive durations), and their rate.
 struct AmsRun {
   std::uint32_t run = 0;
   double probability = 0.0;      // p_hat
   double excursion_rate = 0.0;   // nu: exits from A per step of the direct run
-  double fail_steps = 0.0;       // tau_fail
-  double reactive_steps = 0.0;   // tau_reac (0 when none reached B)
-  double rate = 0.0;             // 1 / T, per step
+  double fail_steps = 0.0;       // mean length of the direct run's excursions back to A
+  double reactive_steps = 0.0;   // mean tau of the replicas in B (0 when none reached B)
+  double rate = 0.0;             // lambda, per step
   std::int64_t exits = 0, exposure = 0;  // of the direct run (exposure: lane-steps counted)
+  std::int64_t direct_returned = 0, direct_reactive = 0;  // its excursions back to A and into B
   std::int64_t iterations = 0;
   std::int64_t trajectories = 0;  // excursions run: N initial plus every branch
   std::int64_t steps = 0;         // chain steps, direct run and splitting together
@@ -230,6 +233,7 @@ struct ExitSample {
   std::int64_t exits = 0, exposure = 0, steps = 0;
   std::int64_t returned = 0;  // excursions that came back to A, and their total length
   double returned_steps = 0.0;
+  std::int64_t reactive = 0;  // excursions that reached B: a direct estimate of p beside the splitting's
 };
 
 template <class C>
@@ -261,6 +265,7 @@ ExitSample<C> sample_exits(const C& c, std::uint64_t key, int count, std::int64_
       const typename C::State y = block.state(l);
       const Region r = c.region(y);
       if (r == Region::target || r == Region::failed) {
+        out.reactive += r == Region::target && out_since[l] >= 0;
         restart(l);
       } else if (r == Region::start) {
         if (!inside[l] && out_since[l] >= 0) {
@@ -287,6 +292,7 @@ ExitSample<C> sample_exits(const C& c, std::uint64_t key, int count, std::int64_
 struct AmsSplit {
   double probability = 0.0;
   double reactive_steps = 0.0;  // mean length of the replicas in B at the end
+  std::vector<double> reactive_lengths;  // each one's length, steps from its start point to B
   std::int64_t iterations = 0, trajectories = 0, steps = 0;
   int reached = 0;
   bool extinct = false, cancelled = false;
@@ -350,10 +356,28 @@ AmsSplit ams_splitting(const C& c, const std::vector<typename C::State>& starts,
     if (e.reached) {
       ++out.reached;
       reactive += double(e.length());
+      out.reactive_lengths.push_back(double(e.length()));
     }
   out.probability = out.extinct ? 0.0 : std::exp(log_p) * double(out.reached) / double(n);
   out.reactive_steps = out.reached > 0 ? reactive / out.reached : 0.0;
   return out;
+}
+
+// lambda = flux E[exp(lambda tau)] by fixed-point iteration from lambda = flux (it contracts while
+// lambda tau stays well below 1, i.e. whenever the escape is rare on the excursions' time scale).
+inline double quasi_stationary_rate(double flux, const std::vector<double>& tau) {
+  if (tau.empty() || !(flux > 0.0)) return flux;
+  double lambda = flux;
+  for (int i = 0; i < 200; ++i) {
+    double m = 0.0;
+    for (double t : tau) m += std::exp(lambda * t);
+    const double next = flux * m / double(tau.size());
+    if (!std::isfinite(next)) return std::numeric_limits<double>::quiet_NaN();
+    const bool done = std::abs(next - lambda) <= 1e-13 * next;
+    lambda = next;
+    if (done) break;
+  }
+  return lambda;
 }
 
 // One AMS run (run index `run` of the settings' seed): the direct run, then the splitting.
@@ -365,6 +389,8 @@ AmsRun ams_run(const C& c, const AmsSettings& s, std::uint32_t run, const Progre
   out.steps = sample.steps;
   out.exits = sample.exits;
   out.exposure = sample.exposure;
+  out.direct_returned = sample.returned;
+  out.direct_reactive = sample.reactive;
   if (progress && progress->cancelled()) {
     out.cancelled = true;
     return out;
@@ -383,11 +409,7 @@ AmsRun ams_run(const C& c, const AmsSettings& s, std::uint32_t run, const Progre
   out.reached = split.reached;
   out.extinct = split.extinct;
   out.cancelled = split.cancelled;
-  if (out.probability > 0.0) {
-    // T = (1/p - 1)/nu + (1/nu - tau_fail) + tau_reac
-    const double mfpt = 1.0 / (out.excursion_rate * out.probability) - out.fail_steps + out.reactive_steps;
-    out.rate = 1.0 / mfpt;
-  }
+  if (out.probability > 0.0) out.rate = quasi_stationary_rate(out.excursion_rate * out.probability, split.reactive_lengths);
   return out;
 }
 
