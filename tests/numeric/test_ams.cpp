@@ -70,7 +70,7 @@ double monitoring_shift(const OuChain& c) { return 0.5826 * std::sqrt(2.0 * c.ep
 
 }  // namespace
 
-TEST_CASE("AMS gives the Ornstein-Uhlenbeck probability of reaching b before a, p ~ 1e-7", "[rare]") {
+TEST_CASE("AMS gives the Ornstein-Uhlenbeck probability of reaching b before a at p ~ 1e-7", "[rare]") {
   OuChain c;  // a = 1, start 1.5, b = 6
   AmsSettings s;
   s.replicas = 100;
@@ -93,7 +93,7 @@ TEST_CASE("AMS gives the Ornstein-Uhlenbeck probability of reaching b before a, 
   CHECK(m.standard_error < 0.15 * m.value);  // the interval is a sharp test, not a wide net
 }
 
-TEST_CASE("AMS gives the Ornstein-Uhlenbeck rate of reaching b, against the mean first passage time", "[rare]") {
+TEST_CASE("AMS gives the Ornstein-Uhlenbeck rate of reaching b against the mean first passage time", "[rare]") {
   OuChain c;
   c.b = 5.0;
   c.x0 = 0.0;
@@ -155,7 +155,7 @@ RareEventSettings splitting(double sigma, const std::string& score, int replicas
 double standard_error(double lower, double upper) { return (upper - lower) / (2.0 * 1.96); }
 }  // namespace
 
-TEST_CASE("Splitting agrees with direct Monte Carlo high -> low at Omega = 0.9, sigma = 0.004", "[rare]") {
+TEST_CASE("Splitting agrees with direct Monte Carlo high to low at Omega = 0.9 and sigma = 0.004", "[rare]") {
   const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, StartAttractor::high);
   EnsembleSettings mc;
   mc.sigma = 0.004;
@@ -175,10 +175,10 @@ TEST_CASE("Splitting agrees with direct Monte Carlo high -> low at Omega = 0.9, 
   CHECK(std::abs(r.ams.rate.value - direct.rate) <= 1.96 * se);
 }
 
-TEST_CASE("Two score functions give the same rate at sigma = 0.002, out of direct Monte Carlo's reach", "[rare]") {
+TEST_CASE("Two score functions give the same rate at sigma = 0.002 out of direct Monte Carlo reach", "[rare]") {
   const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, StartAttractor::high);
-  const RareEventResult<Duffing> q = rare_event_rate(p, splitting(0.002, "quasipotential", 100, 10));
-  const RareEventResult<Duffing> d = rare_event_rate(p, splitting(0.002, "distance", 100, 10));
+  const RareEventResult<Duffing> q = rare_event_rate(p, splitting(0.002, "quasipotential", 200, 10));
+  const RareEventResult<Duffing> d = rare_event_rate(p, splitting(0.002, "distance", 200, 10));
   const double se = std::hypot(q.ams.rate.standard_error, d.ams.rate.standard_error);
   INFO("quasipotential " << q.ams.rate.value << " +- " << q.ams.rate.standard_error << ", distance " << d.ams.rate.value
                          << " +- " << d.ams.rate.standard_error);
