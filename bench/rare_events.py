@@ -23,7 +23,7 @@ import escapade
 U_HIGH_LOW, U_LOW_HIGH = 4.2065e-5, 2.82e-3
 
 
-def splitting(m, sigma, start, replicas, runs, score="quasipotential", seed=1):
+def splitting(m, sigma, start, replicas, runs, score="distance", seed=1):
     t = time.perf_counter()
     r = escapade.rare_event_rate(m, sigma, start=start, replicas=replicas, kill=max(1, replicas // 20), runs=runs,
                                  score=score, seed=seed, progress=False)
@@ -74,7 +74,7 @@ def main():
     if "high" in parts:
         rows = [splitting(m, float(s), "high", a.replicas, a.runs) for s in a.high_sigmas.split(",")]
         out["high_to_low"] = rows
-        print("high -> low, splitting (quasipotential score), Omega = 0.9:")
+        print("high -> low, splitting (distance score), Omega = 0.9:")
         print(f"{'sigma':>8} {'U/s^2':>6} {'rate/period':>11} {'rel.err':>7} {'p':>9} {'wall s':>7}")
         for r in rows:
             print(f"{r['sigma']:8.5f} {U_HIGH_LOW / r['sigma']**2:6.1f} {r['rate']:11.4g} {r['relative_error']:7.3f} "
@@ -87,7 +87,7 @@ def main():
     if "low" in parts:
         rows = [splitting(m, float(s), "low", a.replicas, a.runs) for s in a.low_sigmas.split(",")]
         out["low_to_high"] = rows
-        print("low -> high, splitting (quasipotential score), Omega = 0.9:")
+        print("low -> high, splitting (distance score), Omega = 0.9:")
         for r in rows:
             print(f"{r['sigma']:8.5f} {U_LOW_HIGH / r['sigma']**2:6.1f} {r['rate']:11.4g} {r['relative_error']:7.3f} "
                   f"{r['probability']:9.3g} {r['wall_seconds']:7.1f}")

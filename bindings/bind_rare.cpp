@@ -58,7 +58,7 @@ py::dict rare(const S& model, double sigma, const std::string& score, int replic
 
 template <class S>
 void bind_for(py::module_& m) {
-  m.def("rare_event_rate", &rare<S>, py::arg("model"), py::arg("sigma"), py::kw_only(), py::arg("score") = "quasipotential",
+  m.def("rare_event_rate", &rare<S>, py::arg("model"), py::arg("sigma"), py::kw_only(), py::arg("score") = "distance",
         py::arg("replicas") = 200, py::arg("kill") = 10, py::arg("runs") = 10, py::arg("dt") = 0.0,
         py::arg("steps_per_period") = 128, py::arg("scheme") = "ou-strang", py::arg("seed") = 1, py::arg("threads") = 0,
         py::arg("start") = "high", py::arg("start_level") = 1.0, py::arg("burn_in") = -1, py::arg("first_run") = 0,

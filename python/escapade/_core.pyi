@@ -157,7 +157,7 @@ def barrier_fit(sigma: Sequence[float], rate: Sequence[float], *, rate_low: Opti
 
 # --- rare events (adaptive multilevel splitting) ---------------------------------------------------
 
-def rare_event_rate(model: Model, sigma: float, *, score: str = "quasipotential", replicas: int = 200, kill: int = 10,
+def rare_event_rate(model: Model, sigma: float, *, score: str = "distance", replicas: int = 200, kill: int = 10,
                     runs: int = 10, dt: float = 0.0, steps_per_period: int = 128, scheme: str = "ou-strang",
                     seed: int = 1, threads: int = 0, start: str = "high", start_level: float = 1.0, burn_in: int = -1,
                     first_run: int = 0, max_iterations: int = 10000000, max_periods: int = 10000000,

@@ -30,7 +30,7 @@ class RareEventResult(Result):
         return r["standard_error"] / r["value"] if r["value"] else float("inf")
 
 
-def rare_event_rate(model, sigma, *, score="quasipotential", replicas=200, kill=10, runs=10, dt=None,
+def rare_event_rate(model, sigma, *, score="distance", replicas=200, kill=10, runs=10, dt=None,
                     steps_per_period=None, scheme=DEFAULT_SCHEME, seed=1, threads=0, start="high", start_level=1.0,
                     burn_in=-1, first_run=0, max_iterations=10_000_000, max_periods=10_000_000, capture_radius=0.0,
                     divergence_bound=10.0, progress=None):
@@ -43,8 +43,10 @@ def rare_event_rate(model, sigma, *, score="quasipotential", replicas=200, kill=
     the rate is the excursion rate from A (a direct run) times the probability p of reaching the
     destination's capture ball before A (the splitting, `replicas` replicas, `kill` killed per
     iteration), with the reactive and return times' correction; its interval comes from `runs`
-    independent runs. score: "quasipotential" (default) or "distance" (Euclidean, to the
-    destination); the estimate does not depend on it, its variance does.
+    independent runs. score: "distance" (default: Euclidean distance to the destination's section
+    point) or "quasipotential" (the quadratic quasipotential around the start orbit); the mean
+    does not depend on it, the variance does (README "Rare events": the quadratic one is far worse
+    at small sigma, where its runs scatter over decades).
 
     Returns a RareEventResult (escape_rate's JSON keys). Raises ValueError on bad arguments,
     KeyboardInterrupt on Ctrl-C (its .result holds the finished runs' summary).

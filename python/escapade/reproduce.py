@@ -708,7 +708,7 @@ def fig_rare_arrhenius(ctx):
     ax.set_title("Escape rates by splitting and by direct Monte Carlo, Omega = 0.9", fontsize=9)
     ax.legend(fontsize=7)
     fig.tight_layout()
-    settings = dict(Omega=0.9, **cfg, **ctx.grid, seed=SEED, score="quasipotential",
+    settings = dict(Omega=0.9, **cfg, **ctx.grid, seed=SEED, score="distance",
                     rate="adaptive multilevel splitting, 95% interval from independent runs")
     files = ctx.save(name, fig, arrays, dict(ctx.base_settings(), figure=settings, numbers=numbers))
     return Record(name, "Escape rates at small noise by splitting",

@@ -27,7 +27,7 @@ def test_record_carries_settings_and_a_rate_with_its_interval(quick_result, pape
     s = r.settings
     assert s["version"] == escapade.__version__
     assert s["method"] == "splitting" and s["scheme"] == "ou-strang" and s["steps_per_period"] == 128
-    assert s["seed"] == 3 and s["sigma"] == 0.0045 and s["score"] == "quasipotential"
+    assert s["seed"] == 3 and s["sigma"] == 0.0045 and s["score"] == "distance"
     assert s["model"]["Omega"] == paper_model.Omega
     rate = r.rate
     assert rate["runs"] == 6 and len(r.runs) == 6

@@ -11,8 +11,9 @@
 // the quadratic quasipotential's matrix. For a plane model with velocity noise it is the periodic
 // Lyapunov solution (orbit_frame); for any other model the covariance of section points of a
 // direct run, keyed by the seed. The target B is the destination's capture ball.
-// Scores on the section: "quasipotential", the quadratic quasipotential over sigma^2 (the default);
-// "distance", 1 - |x - x_B| / |x_A - x_B| (plain Euclidean distance to the destination).
+// Scores on the section: "distance", 1 - |x - x_B| / |x_A - x_B| (Euclidean distance to the
+// destination, the default); "quasipotential", the quadratic quasipotential over sigma^2 (unbiased
+// too, but its levels follow the start orbit's ellipses, not the way out: a far larger variance).
 #include "escapade/core/progress.hpp"
 #include "escapade/core/sde/steppers.hpp"
 #include "escapade/mc/escape_problem.hpp"
@@ -29,7 +30,7 @@ struct RareEventSettings {
   std::int64_t steps_per_period = 128;
   double dt = 0.0;  // > 0: instead, dt_eff = T / round(T / dt)
   std::string scheme = "ou-strang";
-  std::string score = "quasipotential";  // or "distance"
+  std::string score = "distance";  // or "quasipotential"
   double start_level = 1.0;  // A's level of the quadratic quasipotential, in units of sigma^2
   std::int64_t burn_in = -1;  // periods of the direct run before exits count (-1: three relaxation times)
   AmsSettings ams;  // its burn_in is set from the one above
