@@ -659,7 +659,7 @@ def fig_quasipotential_frequency(ctx):
 _RARE_SIGMAS = {
     "paper": dict(high=[0.0045, 0.004, 0.0035, 0.003, 0.0025, 0.0022, 0.002, 0.0018, 0.0016, 0.0015],
                   low=[0.024, 0.021, 0.018, 0.015, 0.013, 0.012], replicas=200, runs=10),
-    "quick": dict(high=[0.0045, 0.0035, 0.0025, 0.002], low=[0.024, 0.018], replicas=60, runs=6),
+    "quick": dict(high=[0.0045, 0.003, 0.002], low=[0.024, 0.018], replicas=40, runs=6),
 }
 
 
@@ -677,7 +677,8 @@ def fig_rare_arrhenius(ctx):
                                          runs=cfg["runs"], seed=SEED, progress=False, **ctx.grid) for sg in cfg[start]]
         sig = np.array(cfg[start])
         rate = np.array([r.rate["value"] for r in rows])
-        lo = np.array([max(r.rate["lower"], 1e-300) for r in rows])
+        # a lower limit at zero (few runs, a wide interval) is drawn at a tenth of the rate
+        lo = np.array([max(r.rate["lower"], 0.1 * r.rate["value"]) for r in rows])
         hi = np.array([r.rate["upper"] for r in rows])
         x = u[start] / sig**2
         ax.errorbar(x, np.log(rate), yerr=[np.log(rate) - np.log(lo), np.log(hi) - np.log(rate)], fmt="o", color=colour,
