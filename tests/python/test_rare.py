@@ -91,3 +91,19 @@ def test_bad_arguments_raise_value_error(paper_model):
         escapade.rare_event_rate(paper_model, 0.003, score="energy", progress=False)
     with pytest.raises(ValueError, match="dt or steps_per_period"):
         escapade.rare_event_rate(paper_model, 0.003, dt=0.05, steps_per_period=64, progress=False)
+
+
+def test_interrupt_writes_the_finished_runs(escape_rate, tmp_path):
+    import signal
+    import time
+
+    out = tmp_path / "rate.json"
+    p = subprocess.Popen([escape_rate, "--sigma", "0.0015", "--runs", "400", "--threads", "1", "--no-progress",
+                          f"--json={out}"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(4.0)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 130, err
+    record = json.loads(out.read_text())
+    assert record["interrupted"] is True
+    assert record["rate"]["runs"] < 400
