@@ -42,6 +42,7 @@ from ._api import (  # noqa: F401
 )
 from . import plot  # noqa: F401  (matplotlib is imported only when a function draws)
 from ._load import load  # noqa: F401
+from ._rare import RareEventResult, rare_event_rate  # noqa: F401
 from ._results import (  # noqa: F401
     BasinsResult,
     EnsembleResult,

@@ -1,4 +1,4 @@
-"""The console scripts of the five commands: each runs the executable installed beside the
+"""The console scripts of the commands: each runs the executable installed beside the
 package (pip install), or built in the checkout's build/ (the editable install of
 scripts/setup.sh), with the same arguments and exit code."""
 from __future__ import annotations
@@ -41,3 +41,7 @@ def sysid():
 
 def quasipotential():
     _run("quasipotential")
+
+
+def escape_rate():
+    _run("escape_rate")
