@@ -58,6 +58,7 @@ PAPER_FIGURES = {
     "log_rate_vs_inverse_sigma2": "Fig. 19 (U from the slope of log lambda against 1/sigma^2)",
     "escape_paths": "Figs. 20 and 21 (most probable escape paths, high -> low and low -> high)",
     "quasipotential_vs_frequency": "Fig. 22 (quasipotential against frequency, both directions)",
+    "rare_event_arrhenius": "beyond the paper: Fig. 19 extended to small noise by splitting, both directions",
 }
 
 
