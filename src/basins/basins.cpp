@@ -7,6 +7,8 @@
 
 #include <omp.h>
 
+#include <mutex>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -56,9 +58,9 @@ struct Classifier {
 
 // One thread's lockstep block: pulls grid points from `next` until none is left. A grid point
 // (x[j], v[i]) is the state with q_0 = x[j], q_0' = v[i] and every other component 0.
-template <class S, int L, class Flow>
+template <class S, int L, class Flow, class NextPoint>
 ESCAPADE_KERNEL void run_block(const Flow& stepper, const Classifier<S>& classify, const std::vector<double>& xs,
-               const std::vector<double>& vs, std::atomic<std::int64_t>& next, std::uint8_t* labels, Progress* progress) {
+               const std::vector<double>& vs, NextPoint&& next_point, std::uint8_t* labels, Progress* progress) {
   constexpr int n = S::dim;
   const std::int64_t nx = std::int64_t(xs.size()), total = nx * std::int64_t(vs.size());
   alignas(64) double X[n][L];
@@ -74,7 +76,7 @@ ESCAPADE_KERNEL void run_block(const Flow& stepper, const Classifier<S>& classif
   };
   auto take = [&](int l) {
     for (;;) {
-      const std::int64_t p = next.fetch_add(1, std::memory_order_relaxed);
+      const std::int64_t p = next_point();
       if (p >= total) break;
       typename S::State y = S::State::Zero();
       y[0] = xs[std::size_t(p % nx)];
@@ -208,7 +210,7 @@ std::vector<std::string> attractor_names(const std::vector<PeriodicOrbit<S>>& or
 
 template <class S>
 BasinResult<S> compute_basins(const S& model, const std::vector<PeriodicOrbit<S>>& stable_orbits,
-                              const BasinSettings& settings, Progress* progress) {
+                              const BasinSettings& settings, Progress* progress, const PointClaim& claim) {
   using State = typename S::State;
   const auto start = std::chrono::steady_clock::now();
   validate(settings);
@@ -266,13 +268,32 @@ BasinResult<S> compute_basins(const S& model, const std::vector<PeriodicOrbit<S>
   if (progress) progress->total = total;
   r.labels.assign(std::size_t(total), r.undetermined_label());
   std::atomic<std::int64_t> next{0};
+  // With a claim: chunks of points from it, handed out here one at a time.
+  constexpr std::int64_t chunk = 256;
+  std::mutex chunk_mutex;
+  std::int64_t chunk_next = 0, chunk_end = 0;
+  bool exhausted = false;
+  auto next_point = [&]() -> std::int64_t {
+    if (!claim) return next.fetch_add(1, std::memory_order_relaxed);
+    const std::lock_guard<std::mutex> lock(chunk_mutex);
+    if (exhausted) return total;
+    if (chunk_next >= chunk_end) {
+      chunk_next = claim(chunk);
+      chunk_end = std::min(chunk_next + chunk, total);
+      if (chunk_next >= total) {
+        exhausted = true;
+        return total;
+      }
+    }
+    return chunk_next++;
+  };
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   r.threads = threads;
   std::uint8_t* labels = r.labels.data();
   with_lanes(model, [&](const auto& lane_model) {
     const PeriodFlow<std::decay_t<decltype(lane_model)>> stepper(lane_model, theta, settings.steps_per_period);
 #pragma omp parallel num_threads(threads)
-    run_block<S, lanes>(stepper, classify, r.x, r.v, next, labels, progress);
+    run_block<S, lanes>(stepper, classify, r.x, r.v, next_point, labels, progress);
   });
   r.cancelled = progress && progress->cancelled();
 
@@ -307,7 +328,7 @@ BasinResult<S> compute_basins(const S& model, const BasinSettings& settings, Pro
 
 #define ESCAPADE_INSTANTIATE(M)                                                                              \
   template BasinResult<M> compute_basins<M>(const M&, const std::vector<PeriodicOrbit<M>>&, const BasinSettings&, \
-                                            Progress*);                                                       \
+                                            Progress*, const PointClaim&);                                    \
   template BasinResult<M> compute_basins<M>(const M&, const BasinSettings&, Progress*);                      \
   template M::State orbit_point_at<M>(const M&, const M::State&, double, int);                               \
   template CaptureCheck check_capture_lanes<M>(const M&, const CaptureBall<M>&, double, int, double, int);     \

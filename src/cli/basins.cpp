@@ -11,19 +11,31 @@
 #include "escapade/io/npy.hpp"
 #include "escapade/io/records.hpp"
 #include "escapade/version.hpp"
+#ifdef ESCAPADE_WITH_MPI
+#include "distributed.hpp"
+#endif
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <optional>
 #include <string>
 
 using namespace escapade;
 
 namespace {
 
+#ifdef ESCAPADE_WITH_MPI
+using Session = cli::mpi::Session;
+#else
+struct Session {  // one process
+  bool root() const { return true; }
+};
+#endif
+
 template <class S>
-int run(int argc, char** argv) {
+int run(int argc, char** argv, Session& session) {
   S model;
   BasinSettings s;
   cli::Frequency frequency;
@@ -72,22 +84,58 @@ int run(int argc, char** argv) {
   const std::string npy_path = out_prefix + ".npy", json_path = out_prefix + ".json";
   check_outputs({npy_path, json_path}, {"--out-prefix's .npy", "--out-prefix's .json"}, cli::model_inputs(app));
   cli::catch_stop_signals();
-  AtomicFile npy(npy_path), json(json_path);
+  std::optional<AtomicFile> npy, json;
+  std::string open_error;
+  if (session.root()) try {
+      npy.emplace(npy_path);
+      json.emplace(json_path);
+    } catch (const std::exception& e) {
+      open_error = e.what();
+    }
   Progress p;
   BasinResult<S> r;
+#ifdef ESCAPADE_WITH_MPI
+  if (cli::mpi::any(!open_error.empty())) {  // every rank stops, rank 0 says why
+    if (session.root()) throw std::runtime_error(open_error);
+    return 2;
+  }
+  session.start_work();
+  {
+    // Chunks of grid points from rank 0's counter; then each point's label is the one rank that
+    // decided it (the others hold "undetermined", the largest label): the minimum over ranks.
+    cli::mpi::Round round;
+    Progress shown;
+    const cli::Watcher watcher(shown, progress && session.root());
+    const cli::mpi::Relay relay(round, p, shown, session.root());
+    r = compute_basins(model, stable, s, &p, [&round](std::int64_t n) { return round.claim(n); });
+  }
+  MPI_Reduce(session.root() ? MPI_IN_PLACE : r.labels.data(), r.labels.data(), int(r.labels.size()), MPI_UINT8_T,
+             MPI_MIN, 0, MPI_COMM_WORLD);
+  r.cancelled = cli::mpi::any(r.cancelled);
+  if (!session.root()) return r.cancelled ? cli::interrupted_exit_code() : 0;
+  r.counts.assign(r.attractors.size() + 2, 0);
+  for (std::uint8_t l : r.labels) ++r.counts[l];
+  r.fractions.clear();
+  for (std::int64_t c : r.counts) r.fractions.push_back(double(c) / double(r.labels.size()));
+#else
+  if (!open_error.empty()) throw std::runtime_error(open_error);
   {
     const cli::Watcher watcher(p, progress);
     r = compute_basins(model, stable, s, &p);
   }
-  write_npy(npy.stream(), r.labels, {std::size_t(s.nv), std::size_t(s.nx)});
+#endif
+  write_npy(npy->stream(), r.labels, {std::size_t(s.nv), std::size_t(s.nx)});
   nlohmann::json summary = to_json(r, orbits);
   summary["labels"]["file"] = std::filesystem::path(npy_path).filename().string();
   if (frequency.option->count() > 0) summary["settings"]["frequency_hz"] = frequency.hz;
   summary["settings"]["fn_hz"] = frequency.fn;
-  json.stream() << summary.dump(2) << "\n";
-  npy.commit();
+#ifdef ESCAPADE_WITH_MPI
+  summary["distributed"] = {{"processes", session.size()}};
+#endif
+  json->stream() << summary.dump(2) << "\n";
+  npy->commit();
   try {
-    json.commit();
+    json->commit();
   } catch (...) {
     std::remove(npy_path.c_str());  // the labels without their sidecar would be half a result
     throw;
@@ -114,5 +162,16 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cli::main_for_system(argc, argv, "basins", [&](auto tag) { return run<typename decltype(tag)::type>(argc, argv); });
+  Session session{
+#ifdef ESCAPADE_WITH_MPI
+      argc, argv
+#endif
+  };
+  const int code = cli::main_for_system(
+      argc, argv, "basins", [&](auto tag) { return run<typename decltype(tag)::type>(argc, argv, session); });
+#ifdef ESCAPADE_WITH_MPI
+  // An error once the ranks work together would leave the others waiting: end the whole job.
+  if (session.working() && code != 0 && code < 128) MPI_Abort(MPI_COMM_WORLD, code);
+#endif
+  return code;
 }

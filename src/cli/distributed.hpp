@@ -1,5 +1,5 @@
 #pragma once
-// escape_mc over MPI processes (the escape_mc_mpi build): the trials of a round are drawn one at a
+// The commands over MPI processes (escape_mc_mpi, basins_mpi). escape_mc: the trials of a round are drawn one at a
 // time from a counter on rank 0 (dynamic balancing: trial lengths differ by orders of magnitude),
 // any rank can stop the round (a signal, rank 0's checkpoint timer), and at its end rank 0 gathers
 // what every rank ran and hands the merged trials back, so each rank knows what is left. A trial
@@ -36,7 +36,7 @@ class Session {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
     if (provided < MPI_THREAD_SERIALIZED) {
-      if (rank_ == 0) std::fprintf(stderr, "escape_mc: error: the MPI library does not allow calls from several threads\n");
+      if (rank_ == 0) std::fprintf(stderr, "error: the MPI library does not allow calls from several threads\n");
       MPI_Abort(MPI_COMM_WORLD, 1);
     }
     if (rank_ != 0) {
@@ -103,6 +103,7 @@ class Round {
   }
 
   std::uint64_t claim() { return std::uint64_t(fetch_add(0, 1)); }
+  std::int64_t claim(std::int64_t n) { return fetch_add(0, n); }  // the first of n items
   void raise_stop() { fetch_add(1, 1); }
   bool stopped() { return fetch_add(1, 0) != 0; }
   std::int64_t add_done(std::int64_t n) { return fetch_add(2, n) + n; }

@@ -1,6 +1,7 @@
-"""escape_mc_mpi (the MPI build, when MPI is there): the same seed gives the per-trial CSV and the
-statistics of the serial escape_mc to the bit for 1, 2 and 3 processes, with checkpoint rounds
-and across a resume with another process count; an error reaches the user as one line."""
+"""escape_mc_mpi and basins_mpi (the MPI build, when MPI is there): the same seed gives the
+per-trial CSV and the statistics of the serial escape_mc to the bit for 1, 2 and 3 processes, with
+checkpoint rounds and across a resume with another process count, and the serial basins' labels;
+an error reaches the user as one line."""
 import json
 import os
 import pathlib
@@ -86,3 +87,25 @@ def test_an_error_is_one_line_and_a_nonzero_exit(tmp_path):
     out, err = p.communicate(timeout=120)
     assert p.returncode != 0
     assert len([line for line in err.splitlines() if line.startswith("escape_mc: error")]) == 1, err
+
+
+BASINS_MPI = ROOT / "build" / "basins_mpi"
+
+
+@pytest.mark.skipif(not BASINS_MPI.exists(), reason="no MPI build (build/basins_mpi)")
+@pytest.mark.parametrize("n", [1, 2, 3])
+def test_basins_over_any_process_count_are_the_serial_ones(tmp_path, n):
+    import numpy as np
+
+    args = ["--nx", "161", "--nv", "121", "--no-progress"]
+    subprocess.run([str(ROOT / "build" / "basins"), *args, "--out-prefix", str(tmp_path / "s")], check=True,
+                   stdout=subprocess.DEVNULL)
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    p = subprocess.run([MPIRUN, "--oversubscribe", "-n", str(n), str(BASINS_MPI), *args, "--out-prefix",
+                        str(tmp_path / "m")], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                       timeout=300)
+    assert p.returncode == 0, p.stderr
+    np.testing.assert_array_equal(np.load(tmp_path / "m.npy"), np.load(tmp_path / "s.npy"))
+    serial, mpi = (json.loads((tmp_path / f"{k}.json").read_text()) for k in ("s", "m"))
+    assert mpi["fractions"] == serial["fractions"] and mpi["counts"] == serial["counts"]
+    assert mpi["distributed"]["processes"] == n

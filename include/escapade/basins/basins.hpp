@@ -16,6 +16,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -71,9 +72,14 @@ struct BasinResult {
 // and every period-1 orbit on the continued curve at this Omega (the saddles between them), and
 // shrinks until safe. `progress` counts decided grid points (total nx * nv); when cancelled it stops
 // the grid within a period of each lane's integration, the points not reached left undetermined.
+//
+// With `claim`, the grid points come in chunks from it (claim(n) returns the first of n points,
+// past nx * nv when none are left: a distributed run shares one counter between processes); the
+// points it did not hand out stay undetermined here, and counts and fractions are this process's.
+using PointClaim = std::function<std::int64_t(std::int64_t n)>;
 template <class S>
 BasinResult<S> compute_basins(const S& model, const std::vector<PeriodicOrbit<S>>& stable_orbits,
-                              const BasinSettings& settings, Progress* progress = nullptr);
+                              const BasinSettings& settings, Progress* progress = nullptr, const PointClaim& claim = {});
 
 // The stable orbits on the continued curve at model.Omega, then compute_basins of them;
 // std::invalid_argument when there is none.
