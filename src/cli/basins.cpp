@@ -11,9 +11,7 @@
 #include "escapade/io/npy.hpp"
 #include "escapade/io/records.hpp"
 #include "escapade/version.hpp"
-#ifdef ESCAPADE_WITH_MPI
-#include "distributed.hpp"
-#endif
+#include "session.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -26,13 +24,7 @@ using namespace escapade;
 
 namespace {
 
-#ifdef ESCAPADE_WITH_MPI
-using Session = cli::mpi::Session;
-#else
-struct Session {  // one process
-  bool root() const { return true; }
-};
-#endif
+using cli::Session;
 
 template <class S>
 int run(int argc, char** argv, Session& session) {
@@ -162,16 +154,7 @@ int run(int argc, char** argv, Session& session) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Session session{
-#ifdef ESCAPADE_WITH_MPI
-      argc, argv
-#endif
-  };
-  const int code = cli::main_for_system(
-      argc, argv, "basins", [&](auto tag) { return run<typename decltype(tag)::type>(argc, argv, session); });
-#ifdef ESCAPADE_WITH_MPI
-  // An error once the ranks work together would leave the others waiting: end the whole job.
-  if (session.working() && code != 0 && code < 128) MPI_Abort(MPI_COMM_WORLD, code);
-#endif
-  return code;
+  return cli::main_with_session(argc, argv, "basins", [&](auto tag, Session& session) {
+    return run<typename decltype(tag)::type>(argc, argv, session);
+  });
 }

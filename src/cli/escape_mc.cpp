@@ -9,9 +9,7 @@
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/mc/statistics.hpp"
 #include "escapade/version.hpp"
-#ifdef ESCAPADE_WITH_MPI
-#include "distributed.hpp"
-#endif
+#include "session.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -25,13 +23,7 @@ using namespace escapade;
 
 namespace {
 
-#ifdef ESCAPADE_WITH_MPI
-using Session = cli::mpi::Session;
-#else
-struct Session {  // one process
-  bool root() const { return true; }
-};
-#endif
+using cli::Session;
 
 std::string format_quantile(const QuantileEstimate& q) {
   if (!q.reached) return "not reached within the horizon";
@@ -235,16 +227,7 @@ int run(int argc, char** argv, Session& session) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Session session{
-#ifdef ESCAPADE_WITH_MPI
-      argc, argv
-#endif
-  };
-  const int code = cli::main_for_system(
-      argc, argv, "escape_mc", [&](auto tag) { return run<typename decltype(tag)::type>(argc, argv, session); });
-#ifdef ESCAPADE_WITH_MPI
-  // An error once the ranks work together would leave the others waiting: end the whole job.
-  if (session.working() && code != 0 && code < 128) MPI_Abort(MPI_COMM_WORLD, code);
-#endif
-  return code;
+  return cli::main_with_session(argc, argv, "escape_mc", [&](auto tag, Session& session) {
+    return run<typename decltype(tag)::type>(argc, argv, session);
+  });
 }
