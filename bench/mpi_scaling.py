@@ -1,10 +1,12 @@
-"""escape_mc_mpi's parallel efficiency here, beside the serial escape_mc in the same run, and the
-traffic per trial, for the argument on paper about many nodes.
+"""escape_mc_mpi's and escape_rate_mpi's parallel efficiency here, each beside its serial command
+in the same run, and the traffic per work item (a trial, a splitting run), for the argument on
+paper about many nodes.
 
 Every run has one OpenMP thread per process (the serial one too), so N processes use N cores;
-the efficiency is T(serial) / (N T(N)). The trials are checked identical to the serial run's.
+the efficiency is T(serial) / (N T(N)). The results are checked identical to the serial run's.
 
     .venv/bin/python bench/mpi_scaling.py [--ranks 1 2] [--trials 64] [--periods 40000] [--sigma 0.0028]
+                                          [--runs 96] [--splitting-sigma 0.002]
 """
 from __future__ import annotations
 
@@ -22,6 +24,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 # Per trial: one 8-byte fetch-and-add on rank 0 to claim it, its result (4 + 8 doubles, 96 bytes)
 # gathered to rank 0 and broadcast back at the round's end (src/cli/distributed.hpp).
 CLAIM_BYTES, RESULT_BYTES = 8, 96
+# Per splitting run: the claim and one record of 16 doubles and a flag put into rank 0's ledger.
+RUN_RECORD_BYTES = 136
+RESULTS = ("runs", "rate", "probability", "excursion_rate", "iterations", "trajectories", "steps")
 
 
 def rows(path):
@@ -40,6 +45,8 @@ def main():
     p.add_argument("--trials", type=int, default=64)
     p.add_argument("--periods", type=int, default=40000)
     p.add_argument("--sigma", type=float, default=0.0028)
+    p.add_argument("--runs", type=int, default=96, help="splitting runs of escape_rate")
+    p.add_argument("--splitting-sigma", type=float, default=0.002)
     p.add_argument("--json", help="write the table as JSON")
     a = p.parse_args()
     serial, mpi = ROOT / "build" / "escape_mc", ROOT / "build" / "escape_mc_mpi"
@@ -76,8 +83,35 @@ def main():
     print(f"traffic per trial: {CLAIM_BYTES} B claim + {RESULT_BYTES} B result gathered + {RESULT_BYTES} B broadcast; "
           f"{tau * 1e3:.2f} core-ms per trial here, so rank 0 saturates at about {tau / 1e-6:.0f} cores with 1 us "
           f"claims or {tau / 1e-5:.0f} with 10 us")
+    # The splitting: runs of escape_rate, each finished one put into rank 0's ledger at once.
+    rate, rate_mpi = ROOT / "build" / "escape_rate", ROOT / "build" / "escape_rate_mpi"
+    splitting = []
+    if rate_mpi.exists():
+        args = ["--sigma", str(a.splitting_sigma), "--runs", str(a.runs), "--seed", "5", "--no-progress", "--threads", "1"]
+        with tempfile.TemporaryDirectory() as d:
+            base = timed([str(rate), *args, f"--json={d}/s.json"], env)
+            want = json.loads(pathlib.Path(f"{d}/s.json").read_text())
+            print(f"serial escape_rate, 1 thread: {base:.2f} s for {a.runs} runs of {want['settings']['replicas']} "
+                  f"replicas (sigma {a.splitting_sigma:g}, rate {want['rate']['value']:.3g} per period)")
+            for n in a.ranks:
+                seconds = timed([mpirun, "--oversubscribe", "-n", str(n), str(rate_mpi), *args, f"--json={d}/m{n}.json"], env)
+                got = json.loads(pathlib.Path(f"{d}/m{n}.json").read_text())
+                same = all(got[k] == want[k] for k in RESULTS)
+                efficiency = base / (n * seconds)
+                print(f"escape_rate_mpi -n {n}: {seconds:.2f} s, efficiency {100 * efficiency:.0f}% against the serial "
+                      f"run, runs per process {got['distributed']['work_items_per_process']}, identical to serial: {same}")
+                splitting.append(dict(ranks=n, seconds=seconds, serial_seconds=base, efficiency=efficiency, identical=same,
+                                      work_items_per_process=got["distributed"]["work_items_per_process"],
+                                      core_seconds_per_run=seconds * n / a.runs))
+        per_run = splitting[0]["core_seconds_per_run"] if splitting else base / a.runs
+        print(f"traffic per splitting run: {CLAIM_BYTES} B claim + {RUN_RECORD_BYTES} B record put to rank 0; "
+              f"{per_run:.3f} core-s per run here, so rank 0 saturates at about {per_run / 1e-5:.0f} cores with 10 us "
+              f"per item")
+    else:
+        print("no build/escape_rate_mpi: the splitting is not measured")
     if a.json:
-        pathlib.Path(a.json).write_text(json.dumps(dict(runs=out, core_seconds_per_trial=tau), indent=2) + "\n")
+        pathlib.Path(a.json).write_text(json.dumps(dict(runs=out, core_seconds_per_trial=tau, splitting=splitting),
+                                                   indent=2) + "\n")
     return 0
 
 

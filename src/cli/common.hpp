@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <csignal>
 #include <cstdio>
 #include <cerrno>
@@ -284,6 +285,43 @@ class Watcher {
   Progress& p_;
   const bool show_;
   const double stop_every_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;  // last: it starts once the members it reads exist
+};
+
+// Calls `f` every `seconds` (0: never) on its own thread until destroyed: escape_rate's checkpoints,
+// written while the runs go on. A failing call is reported once on stderr; the run goes on.
+class Every {
+ public:
+  Every(const char* command, double seconds, std::function<void()> f)
+      : command_(command), seconds_(seconds), f_(std::move(f)), thread_([this] { loop(); }) {}
+  Every(const Every&) = delete;
+  Every& operator=(const Every&) = delete;
+  ~Every() {
+    stop_ = true;
+    thread_.join();
+  }
+
+ private:
+  void loop() {
+    if (!(seconds_ > 0.0)) return;
+    auto last = std::chrono::steady_clock::now();
+    bool warned = false;
+    while (!stop_) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < seconds_) continue;
+      try {
+        f_();
+      } catch (const std::exception& e) {
+        if (!warned) std::fprintf(stderr, "%s: warning: %s (the run goes on)\n", command_, e.what());
+        warned = true;
+      }
+      last = std::chrono::steady_clock::now();
+    }
+  }
+  const char* const command_;
+  const double seconds_;
+  const std::function<void()> f_;
   std::atomic<bool> stop_{false};
   std::thread thread_;  // last: it starts once the members it reads exist
 };

@@ -1,13 +1,16 @@
 #pragma once
-// The commands over MPI processes (escape_mc_mpi, basins_mpi). escape_mc: the trials of a round are drawn one at a
-// time from a counter on rank 0 (dynamic balancing: trial lengths differ by orders of magnitude),
-// any rank can stop the round (a signal, rank 0's checkpoint timer), and at its end rank 0 gathers
-// what every rank ran and hands the merged trials back, so each rank knows what is left. A trial
-// depends only on (seed, trial, where it stood), so the results are those of one process.
+// The commands over MPI processes (escape_mc_mpi, basins_mpi, escape_rate_mpi). escape_mc: the
+// trials of a round are drawn one at a time from a counter on rank 0 (dynamic balancing: trial
+// lengths differ by orders of magnitude), any rank can stop the round (a signal, rank 0's
+// checkpoint timer), and at its end rank 0 gathers what every rank ran and hands the merged trials
+// back, so each rank knows what is left. A trial depends only on (seed, trial, where it stood), so
+// the results are those of one process. escape_rate: the splitting runs are drawn from the same
+// counter and each finished run goes at once into rank 0's Ledger, whose checkpoints need no stop.
 //
 // Per trial the traffic is one fetch-and-add of 8 bytes to rank 0 and one result of 96 bytes
-// gathered (and broadcast back at the round's end); a relay thread per rank polls the stop flag
-// and adds its progress to rank 0's count every 0.1 s.
+// gathered (and broadcast back at the round's end); per splitting run, the fetch-and-add and one
+// record of 136 bytes. A relay thread per rank polls the stop flag and adds its progress to rank
+// 0's count every 0.1 s.
 #include "common.hpp"
 #include "escapade/mc/ensemble.hpp"
 
@@ -15,10 +18,12 @@
 #include <mpi.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -50,14 +55,36 @@ class Session {
   }
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
-  ~Session() { MPI_Finalize(); }
+  ~Session() {
+    if (errors_ != MPI_WIN_NULL) MPI_Win_free(&errors_);
+    MPI_Finalize();
+  }
+  // Once working, whether this rank's error is the job's first (the one said; the others keep quiet).
+  // Called by the failing thread alone: the rank's other MPI users have ended with the unwinding.
+  bool first_error() {
+    if (errors_ == MPI_WIN_NULL) return true;
+    const int one = 1;
+    int before = 0;
+    MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, errors_);
+    MPI_Fetch_and_op(&one, &before, MPI_INT, 0, 0, MPI_SUM, errors_);
+    MPI_Win_unlock(0, errors_);
+    return before == 0;
+  }
 
   int rank() const { return rank_; }
   int size() const { return size_; }
   bool root() const { return rank_ == 0; }
   bool working() const { return working_; }
-  // The collective part begins: from here a failing rank must end the whole job.
+  // The collective part begins (every rank together): from here a failing rank must end the whole job.
   void start_work() {
+    int* base = nullptr;
+    MPI_Win_allocate(rank_ == 0 ? sizeof(int) : 0, sizeof(int), MPI_INFO_NULL, MPI_COMM_WORLD, &base, &errors_);
+    if (rank_ == 0) {
+      MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, errors_);
+      *base = 0;
+      MPI_Win_unlock(0, errors_);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
     working_ = true;
     if (saved_stderr_ >= 0) {
       ::dup2(saved_stderr_, STDERR_FILENO);
@@ -70,6 +97,7 @@ class Session {
   int rank_ = 0, size_ = 1;
   int saved_stderr_ = -1;
   bool working_ = false;
+  MPI_Win errors_ = MPI_WIN_NULL;  // on rank 0: how many ranks have failed
 };
 
 // True on every rank when `flag` is on some rank.
@@ -98,9 +126,18 @@ class Round {
   Round(const Round&) = delete;
   Round& operator=(const Round&) = delete;
   ~Round() {
+    if (std::uncaught_exceptions() > 0) return;  // the error ends the job (MPI_Abort): no collective call waits on it
     MPI_Win_unlock_all(win_);
     MPI_Win_free(&win_);  // collective: every rank has ended its part of the round
   }
+
+  // MPI_THREAD_SERIALIZED: every MPI call of the process while a round runs goes through here.
+  template <class F>
+  void locked(F&& f) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    f();
+  }
+  MPI_Win window() const { return win_; }
 
   std::uint64_t claim() { return std::uint64_t(fetch_add(0, 1)); }
   std::int64_t claim(std::int64_t n) { return fetch_add(0, n); }  // the first of n items
@@ -159,6 +196,70 @@ class Relay {
   const bool root_;
   std::atomic<bool> stop_{false};
   std::thread thread_;  // last: it starts once the members it reads exist
+};
+
+// Records of `width` doubles in numbered slots of rank 0's memory, put there by any rank as its
+// work items finish, so that rank 0 holds all finished work at any moment (escape_rate's
+// checkpoints while the runs go on). A slot's flag is set, atomically, only once its record has
+// arrived, so rank 0 never reads half a record. Made and ended by every rank together.
+class Ledger {
+ public:
+  Ledger(Round& round, std::size_t slots, int width) : round_(round), slots_(slots), width_(width) {
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    double* base = nullptr;
+    const std::size_t n = rank_ == 0 ? slots * std::size_t(width + 1) : 0;
+    MPI_Win_allocate(MPI_Aint(n * sizeof(double)), sizeof(double), MPI_INFO_NULL, MPI_COMM_WORLD, &base, &win_);
+    if (rank_ == 0) {
+      MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, win_);
+      std::fill(base, base + n, 0.0);
+      MPI_Win_unlock(0, win_);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    MPI_Win_lock_all(0, win_);
+  }
+  Ledger(const Ledger&) = delete;
+  Ledger& operator=(const Ledger&) = delete;
+  ~Ledger() {
+    if (std::uncaught_exceptions() > 0) return;  // as Round's
+    MPI_Win_unlock_all(win_);
+    MPI_Win_free(&win_);
+  }
+
+  void put(std::size_t slot, const std::vector<double>& record) {
+    if (slot >= slots_ || int(record.size()) != width_) throw std::logic_error("a ledger record of the wrong slot or size");
+    const MPI_Aint at = MPI_Aint(slot * std::size_t(width_ + 1));
+    round_.locked([&] {
+      MPI_Put(record.data(), width_, MPI_DOUBLE, 0, at, width_, MPI_DOUBLE, win_);
+      MPI_Win_flush(0, win_);
+      const double one = 1.0;
+      MPI_Accumulate(&one, 1, MPI_DOUBLE, 0, at + width_, 1, MPI_DOUBLE, MPI_REPLACE, win_);
+      MPI_Win_flush(0, win_);
+    });
+  }
+  // Rank 0: the slots filled so far, with their records.
+  std::vector<std::pair<std::size_t, std::vector<double>>> filled() {
+    std::vector<std::pair<std::size_t, std::vector<double>>> out;
+    round_.locked([&] {
+      std::vector<double> flags(slots_, 0.0), dummy(1, 0.0);
+      for (std::size_t i = 0; i < slots_; ++i)
+        MPI_Get_accumulate(dummy.data(), 1, MPI_DOUBLE, &flags[i], 1, MPI_DOUBLE, 0,
+                           MPI_Aint(i * std::size_t(width_ + 1) + std::size_t(width_)), 1, MPI_DOUBLE, MPI_NO_OP, win_);
+      MPI_Win_flush(0, win_);
+      for (std::size_t i = 0; i < slots_; ++i)
+        if (flags[i] == 1.0) out.emplace_back(i, std::vector<double>(std::size_t(width_)));
+      for (auto& [slot, record] : out)
+        MPI_Get(record.data(), width_, MPI_DOUBLE, 0, MPI_Aint(slot * std::size_t(width_ + 1)), width_, MPI_DOUBLE, win_);
+      MPI_Win_flush(0, win_);
+    });
+    return out;
+  }
+
+ private:
+  Round& round_;
+  std::size_t slots_;
+  int width_;
+  int rank_ = 0;
+  MPI_Win win_ = MPI_WIN_NULL;
 };
 
 // After a round: every rank's trials in their slots, on every rank. Returns (on rank 0) how many

@@ -104,7 +104,9 @@ int run(int argc, char** argv, Session& session) {
   check_outputs({checkpoint_path}, {"--checkpoint"}, resume_path == checkpoint_path ? cli::model_inputs(app) : inputs);
 
   // The trials: all fresh, or where a checkpoint left them.
-  const nlohmann::json settings_record = run_settings(problem, settings, step_grid(settings, model), tail_start);
+  nlohmann::json settings_record = run_settings(problem, settings, step_grid(settings, model), tail_start);
+  settings_record["capture_radius"] = problem.detector.destination.radius;  // what decides an escape, too
+  settings_record["divergence_bound"] = problem.detector.divergence_bound;
   std::vector<TrialResult> finished;
   std::vector<TrialStart> pending;
   if (!resume_path.empty()) {

@@ -7,22 +7,61 @@
 #include "escapade/io/atomic_file.hpp"
 #include "escapade/rare/rare_event.hpp"
 #include "escapade/version.hpp"
+#include "session.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <vector>
 
 using namespace escapade;
 
 namespace {
 
+using cli::Session;
+
+#ifdef ESCAPADE_WITH_MPI
+// A finished run as the Ledger carries it: 16 doubles (the counts are exact below 2^53).
+constexpr int run_record_width = 16;
+std::vector<double> encode(const AmsRun& r) {
+  return {double(r.run), r.probability, r.excursion_rate, r.fail_steps, r.reactive_steps, r.rate, double(r.exits),
+          double(r.exposure), double(r.direct_returned), double(r.direct_reactive), double(r.iterations),
+          double(r.trajectories), double(r.steps), double(r.reached), double(r.extinct), double(r.cancelled)};
+}
+AmsRun decode(const std::vector<double>& v) {
+  AmsRun r;
+  r.run = std::uint32_t(v[0]);
+  r.probability = v[1];
+  r.excursion_rate = v[2];
+  r.fail_steps = v[3];
+  r.reactive_steps = v[4];
+  r.rate = v[5];
+  r.exits = std::int64_t(v[6]);
+  r.exposure = std::int64_t(v[7]);
+  r.direct_returned = std::int64_t(v[8]);
+  r.direct_reactive = std::int64_t(v[9]);
+  r.iterations = std::int64_t(v[10]);
+  r.trajectories = std::int64_t(v[11]);
+  r.steps = std::int64_t(v[12]);
+  r.reached = int(v[13]);
+  r.extinct = v[14] != 0.0;
+  r.cancelled = v[15] != 0.0;
+  return r;
+}
+#endif
+
 template <class S>
-int run(int argc, char** argv) {
+int run(int argc, char** argv, Session& session) {
   S model;
   RareEventSettings settings;
   StartAttractor start = StartAttractor::high;
   double capture_radius = 0.0, divergence_bound = 10.0;
   std::string json_path = "escape_rate_summary.json";
+  std::string checkpoint_path, resume_path;
+  double checkpoint_every = 300.0;
   bool progress = true;
   cli::Frequency frequency;
 
@@ -55,6 +94,9 @@ int run(int argc, char** argv) {
   cli::add_number(app, "--capture-radius", capture_radius, "radius of the destination's capture ball (0: the largest safe one)");
   cli::add_number(app, "--divergence-bound", divergence_bound, "|x| at a section crossing past which a trajectory has diverged");
   app.add_option("--json", json_path, "JSON summary output");
+  app.add_option("--checkpoint", checkpoint_path, "checkpoint file: the finished runs (default: the --json path + .checkpoint)");
+  cli::add_number(app, "--checkpoint-every", checkpoint_every, "seconds between checkpoints (0: none)");
+  app.add_option("--resume", resume_path, "continue the run a checkpoint holds (the same settings)");
   app.add_flag("!--no-progress", progress, "no progress line on stderr");
   app.set_version_flag("--version", std::string(version));
   int exit_code = 0;
@@ -63,23 +105,127 @@ int run(int argc, char** argv) {
 
   cli::apply_frequency(frequency, model);
   validate(settings, model);
-  check_outputs({json_path}, {"--json"}, cli::model_inputs(app));
+  if (checkpoint_path.empty()) checkpoint_path = json_path + ".checkpoint";
+  if (!(checkpoint_every >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
+  std::vector<std::string> inputs = cli::model_inputs(app);
+  if (!resume_path.empty()) inputs.push_back(resume_path);
+  check_outputs({json_path}, {"--json"}, inputs);
+  // The checkpoint may be the file resumed from (it is then replaced as the run goes on).
+  check_outputs({checkpoint_path}, {"--checkpoint"}, resume_path == checkpoint_path ? cli::model_inputs(app) : inputs);
   const EscapeProblem<S> problem = make_escape_problem(model, start, capture_radius, divergence_bound);
   if (!problem.capture_check.safe)
     std::fprintf(stderr, "escape_rate: warning: capture radius %g is not safe: a sampled point ended %.3g from the destination\n",
                  problem.detector.destination.radius, problem.capture_check.worst_distance);
-  AtomicFile json(json_path);  // an unwritable path fails now, before the run
+
+  // The runs: all to do, or those a checkpoint has not finished (a run restarts from its beginning).
+  nlohmann::json record = rare_event_settings(problem, settings);
+  record["capture_radius"] = problem.detector.destination.radius;
+  record["divergence_bound"] = problem.detector.divergence_bound;
+  std::vector<AmsRun> earlier;
+  if (!resume_path.empty()) earlier = read_rare_checkpoint(cli::read_json_file(resume_path, "--resume"), record, resume_path);
+  AmsSchedule schedule;
+  {
+    std::vector<bool> done(std::size_t(settings.ams.runs), false);
+    for (const AmsRun& r : earlier) done[r.run - settings.ams.first_run] = true;
+    for (int i = 0; i < settings.ams.runs; ++i)
+      if (!done[std::size_t(i)]) schedule.runs.push_back(settings.ams.first_run + std::uint32_t(i));
+  }
+  const auto slot_of = [&](std::uint32_t run) {
+    return std::size_t(std::lower_bound(schedule.runs.begin(), schedule.runs.end(), run) - schedule.runs.begin());
+  };
+  const auto write_checkpoint = [&](const std::vector<AmsRun>& finished) {
+    AtomicFile file(checkpoint_path);
+    file.stream() << rare_checkpoint_json(record, finished).dump() << "\n";
+    file.commit();
+  };
+  // The output opens before the run: an unwritable path fails now, and leaves nothing.
+  std::optional<AtomicFile> json;
+  std::string open_error;
+  if (session.root()) try {
+      json.emplace(json_path);
+    } catch (const std::exception& e) {
+      open_error = e.what();
+    }
+#ifdef ESCAPADE_WITH_MPI
+  if (cli::mpi::any(!open_error.empty())) {  // every rank stops, rank 0 says why
+    if (session.root()) throw std::runtime_error(open_error);
+    return 2;
+  }
+  session.start_work();
+  if (session.root())
+    std::fprintf(stderr, "escape_rate: %d MPI processes share the %zu runs (rank 0 gathers and writes)\n", session.size(),
+                 schedule.runs.size());
+#else
+  if (!open_error.empty()) throw std::runtime_error(open_error);
+#endif
 
   cli::catch_stop_signals();
   Progress p;
   RareEventResult<S> result;
+  std::vector<AmsRun> finished = earlier;
+  std::vector<std::int64_t> runs_per_process;
+#ifdef ESCAPADE_WITH_MPI
   {
-    const cli::Watcher watcher(p, progress);
-    result = rare_event_rate(problem, settings, &p);
+    // Runs from rank 0's counter; each finished run at once into rank 0's ledger, which the
+    // checkpoints read while the others go on.
+    cli::mpi::Round round;
+    cli::mpi::Ledger ledger(round, schedule.runs.size(), run_record_width);
+    const auto gathered = [&] {
+      std::vector<AmsRun> all = earlier;
+      for (const auto& [slot, values] : ledger.filled()) all.push_back(decode(values));
+      return all;
+    };
+    schedule.claim = [&round] { return std::int64_t(round.claim()); };
+    schedule.finished = [&](const AmsRun& r) { ledger.put(slot_of(r.run), encode(r)); };
+    {
+      Progress shown;
+      const cli::Watcher watcher(shown, progress && session.root());
+      const cli::mpi::Relay relay(round, p, shown, session.root());
+      const cli::Every saver("escape_rate", session.root() ? checkpoint_every : 0.0,
+                             [&] { write_checkpoint(gathered()); });
+      result = rare_event_rate(problem, settings, &p, &schedule);
+    }
+    // Every rank has put its runs: rank 0 holds them all.
+    round.locked([] { MPI_Barrier(MPI_COMM_WORLD); });
+    if (session.root()) finished = gathered();
+    int all_done = finished.size() == std::size_t(settings.ams.runs);
+    round.locked([&] { MPI_Bcast(&all_done, 1, MPI_INT, 0, MPI_COMM_WORLD); });
+    const std::int64_t mine = std::int64_t(result.ams.runs.size());
+    runs_per_process.assign(std::size_t(session.size()), 0);
+    round.locked([&] { MPI_Gather(&mine, 1, MPI_INT64_T, runs_per_process.data(), 1, MPI_INT64_T, 0, MPI_COMM_WORLD); });
+    if (!session.root()) return all_done ? 0 : cli::interrupted_exit_code();
   }
-  const nlohmann::json summary = rare_event_summary(problem, settings, result);
-  json.stream() << summary.dump(2) << "\n";
-  json.commit();
+#else
+  {
+    std::mutex mutex;
+    schedule.finished = [&](const AmsRun& r) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      finished.push_back(r);
+    };
+    const cli::Watcher watcher(p, progress);
+    const cli::Every saver("escape_rate", checkpoint_every, [&] {
+      std::vector<AmsRun> copy;
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        copy = finished;
+      }
+      write_checkpoint(copy);
+    });
+    result = rare_event_rate(problem, settings, &p, &schedule);
+  }
+  (void)slot_of;
+#endif
+  const bool complete = finished.size() == std::size_t(settings.ams.runs);
+  result.ams = ams_estimate(finished, !complete);
+  if (!complete) write_checkpoint(finished);
+
+  nlohmann::json summary = rare_event_summary(problem, settings, result);
+#ifdef ESCAPADE_WITH_MPI
+  summary["distributed"] = {{"processes", session.size()}, {"work_items_per_process", runs_per_process}};
+#endif
+  json->stream() << summary.dump(2) << "\n";
+  json->commit();
+  if (complete) std::remove(checkpoint_path.c_str());  // done: the summary holds it all
 
   const AmsResult& r = result.ams;
   std::printf("escape_rate %s: %s, Omega = %g, sigma = %g, %s, %lld steps/period, seed %llu, score %s\n", version, S::kind,
@@ -91,6 +237,7 @@ int run(int argc, char** argv) {
   std::printf("%d runs x %d replicas (kill %d): %lld iterations, %lld trajectories, %lld periods stepped%s\n", r.rate.runs,
               settings.ams.replicas, settings.ams.kill, (long long)r.iterations, (long long)r.trajectories, (long long)r.steps,
               r.cancelled ? " (interrupted: the estimates use the finished runs)" : "");
+  if (!earlier.empty()) std::printf("%zu of the runs from %s\n", earlier.size(), resume_path.c_str());
   std::printf("excursion rate from A %.4g per period [95%% CI %.4g, %.4g]\n", r.excursion_rate.value, r.excursion_rate.lower,
               r.excursion_rate.upper);
   std::printf("probability of reaching the destination first %.4g [95%% CI %.4g, %.4g]\n", r.probability.value,
@@ -98,12 +245,15 @@ int run(int argc, char** argv) {
   std::printf("escape rate %.4g per period [95%% CI %.4g, %.4g] (relative standard error %.2g)\n", r.rate.value, r.rate.lower,
               r.rate.upper, r.rate.value > 0 ? r.rate.standard_error / r.rate.value : 0.0);
   std::printf("wrote %s in %.1f s\n", json_path.c_str(), result.seconds);
-  return r.cancelled ? std::max(cli::stop_exit_code(), 130) : 0;
+  if (r.cancelled) std::printf("the checkpoint %s holds the finished runs: --resume %s continues\n", checkpoint_path.c_str(),
+                               checkpoint_path.c_str());
+  return r.cancelled ? cli::interrupted_exit_code() : 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cli::main_for_system(argc, argv, "escape_rate",
-                              [&](auto tag) { return run<typename decltype(tag)::type>(argc, argv); });
+  return cli::main_with_session(argc, argv, "escape_rate", [&](auto tag, Session& session) {
+    return run<typename decltype(tag)::type>(argc, argv, session);
+  });
 }

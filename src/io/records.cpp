@@ -255,10 +255,10 @@ nlohmann::json checkpoint_json(const nlohmann::json& settings, const std::vector
   return {{"checkpoint", "escape_mc"}, {"version", version}, {"settings", settings}, {"finished", done}, {"pending", rest}};
 }
 
-void read_checkpoint(const nlohmann::json& c, const nlohmann::json& settings, const std::string& source,
-                     std::vector<TrialResult>& finished, std::vector<TrialStart>& pending) {
-  if (!c.is_object() || c.value("checkpoint", "") != "escape_mc" || !c.contains("settings"))
-    throw std::invalid_argument(source + " is not an escape_mc checkpoint");
+void check_checkpoint(const nlohmann::json& c, const std::string& command, const nlohmann::json& settings,
+                      const std::string& source) {
+  if (!c.is_object() || c.value("checkpoint", "") != command || !c.contains("settings"))
+    throw std::invalid_argument(source + " is not an " + command + " checkpoint");
   if (c.value("version", "") != std::string(version))
     throw std::invalid_argument(source + " was written by escapade " + c.value("version", "?") + ", not " + version +
                                 ": resume it with that version, or start again");
@@ -268,6 +268,11 @@ void read_checkpoint(const nlohmann::json& c, const nlohmann::json& settings, co
       throw std::invalid_argument(source + " was made with other settings: " + it.key() + " is " +
                                   (theirs.contains(it.key()) ? theirs[it.key()].dump() : "absent") + " there, " +
                                   it.value().dump() + " here");
+}
+
+void read_checkpoint(const nlohmann::json& c, const nlohmann::json& settings, const std::string& source,
+                     std::vector<TrialResult>& finished, std::vector<TrialStart>& pending) {
+  check_checkpoint(c, "escape_mc", settings, source);
   try {
     finished.clear();
     pending.clear();

@@ -120,6 +120,14 @@ Eigen::Matrix<double, S::dim, S::dim> direct_covariance(const Stepper& stepper, 
   return c / (double(samples * L) * sigma * sigma);
 }
 
+// Three relaxation times of the start orbit's slowest Floquet mode, as escape_mc's tail.
+template <class S>
+std::int64_t burn_in_periods(const EscapeProblem<S>& problem, const RareEventSettings& s) {
+  if (s.burn_in >= 0) return s.burn_in;
+  const double mu = std::abs(problem.start_orbit().multipliers[0]);
+  return std::int64_t(std::ceil(3.0 / -std::log(std::min(mu, 1.0 - 1e-9))));
+}
+
 }  // namespace
 
 template <class S>
@@ -136,14 +144,13 @@ void validate(const RareEventSettings& s, const S& model) {
 }
 
 template <class S>
-RareEventResult<S> rare_event_rate(const EscapeProblem<S>& problem, const RareEventSettings& s, Progress* progress) {
+RareEventResult<S> rare_event_rate(const EscapeProblem<S>& problem, const RareEventSettings& s, Progress* progress,
+                                   const AmsSchedule* schedule) {
   validate(s, problem.model);
   const auto t0 = std::chrono::steady_clock::now();
   RareEventResult<S> r;
   r.grid = step_grid(ensemble_settings(s), problem.model);
-  // Three relaxation times of the start orbit's slowest Floquet mode, as escape_mc's tail.
-  const double mu = std::abs(problem.start_orbit().multipliers[0]);
-  r.burn_in = s.burn_in >= 0 ? s.burn_in : std::int64_t(std::ceil(3.0 / -std::log(std::min(mu, 1.0 - 1e-9))));
+  r.burn_in = burn_in_periods(problem, s);
   AmsSettings a = s.ams;
   a.burn_in = r.burn_in;
   with_stepper(problem.model, r.grid, s, [&](const auto& stepper) {
@@ -162,7 +169,7 @@ RareEventResult<S> rare_event_rate(const EscapeProblem<S>& problem, const RareEv
     const auto metric = (r.covariance.inverse() / (s.sigma * s.sigma)).eval();
     const SectionChain<Stepper, S> chain(stepper, problem, metric, s.start_level, s.score == "distance");
     r.saddle_quasipotential = chain.quadratic(problem.attractors.saddle.y0) * s.sigma * s.sigma;
-    r.ams = ams_rate(chain, a, progress);
+    r.ams = ams_rate(chain, a, progress, schedule);
   });
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
@@ -176,32 +183,98 @@ nlohmann::json mean_json(const RunMean& m, double scale = 1.0) {
 }  // namespace
 
 template <class S>
-nlohmann::json rare_event_summary(const EscapeProblem<S>& p, const RareEventSettings& s, const RareEventResult<S>& r) {
+nlohmann::json rare_event_settings(const EscapeProblem<S>& p, const RareEventSettings& s) {
   const AmsSettings& a = s.ams;
-  nlohmann::json settings = {
-      {"version", version},
-      {"method", "splitting"},
-      {"model", to_json(p.model)},
-      {"period", period(p.model)},
-      {"sigma", s.sigma},
-      {"scheme", s.scheme},
-      {"dt_requested", s.dt},
-      {"steps_per_period_requested", s.steps_per_period},
-      {"dt_eff", r.grid.dt},
-      {"steps_per_period", r.grid.steps_per_period},
-      {"seed", a.seed},
-      {"rng", "philox4x32-10 as escape_mc's, seed replaced by splitmix64(seed, run, tag, iteration), trial by the replica; "
-              "survivors drawn from stream 1"},
-      {"start", to_string(p.start)},
-      {"score", s.score},
-      {"start_level", s.start_level},
-      {"replicas", a.replicas},
-      {"kill", a.kill},
-      {"runs", a.runs},
-      {"first_run", a.first_run},
-      {"burn_in", r.burn_in},
-      {"max_iterations", a.max_iterations},
-      {"max_steps", a.max_steps}};
+  const StepGrid grid = step_grid(ensemble_settings(s), p.model);
+  return {{"version", version},
+          {"method", "splitting"},
+          {"model", to_json(p.model)},
+          {"period", period(p.model)},
+          {"sigma", s.sigma},
+          {"scheme", s.scheme},
+          {"dt_requested", s.dt},
+          {"steps_per_period_requested", s.steps_per_period},
+          {"dt_eff", grid.dt},
+          {"steps_per_period", grid.steps_per_period},
+          {"seed", a.seed},
+          {"rng", "philox4x32-10 as escape_mc's, seed replaced by splitmix64(seed, run, tag, iteration), trial by the replica; "
+                  "survivors drawn from stream 1"},
+          {"start", to_string(p.start)},
+          {"score", s.score},
+          {"start_level", s.start_level},
+          {"replicas", a.replicas},
+          {"kill", a.kill},
+          {"runs", a.runs},
+          {"first_run", a.first_run},
+          {"burn_in", burn_in_periods(p, s)},
+          {"max_iterations", a.max_iterations},
+          {"max_steps", a.max_steps}};
+}
+
+nlohmann::json to_json(const AmsRun& x) {
+  return {{"run", x.run}, {"rate_per_period", x.rate}, {"probability", x.probability},
+          {"excursion_rate", x.excursion_rate}, {"exits", x.exits}, {"exposure_periods", x.exposure},
+          {"direct_returned", x.direct_returned}, {"direct_reactive", x.direct_reactive},
+          {"fail_periods", x.fail_steps}, {"reactive_periods", x.reactive_steps}, {"iterations", x.iterations},
+          {"trajectories", x.trajectories}, {"steps", x.steps}, {"reached", x.reached}, {"extinct", x.extinct},
+          {"cancelled", x.cancelled}};
+}
+
+AmsRun ams_run_from_json(const nlohmann::json& j) {
+  try {
+    AmsRun x;
+    x.run = j.at("run").get<std::uint32_t>();
+    x.rate = j.at("rate_per_period").get<double>();
+    x.probability = j.at("probability").get<double>();
+    x.excursion_rate = j.at("excursion_rate").get<double>();
+    x.exits = j.at("exits").get<std::int64_t>();
+    x.exposure = j.at("exposure_periods").get<std::int64_t>();
+    x.direct_returned = j.at("direct_returned").get<std::int64_t>();
+    x.direct_reactive = j.at("direct_reactive").get<std::int64_t>();
+    x.fail_steps = j.at("fail_periods").get<double>();
+    x.reactive_steps = j.at("reactive_periods").get<double>();
+    x.iterations = j.at("iterations").get<std::int64_t>();
+    x.trajectories = j.at("trajectories").get<std::int64_t>();
+    x.steps = j.at("steps").get<std::int64_t>();
+    x.reached = j.at("reached").get<int>();
+    x.extinct = j.at("extinct").get<bool>();
+    x.cancelled = j.at("cancelled").get<bool>();
+    return x;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("a damaged run record: ") + e.what());
+  }
+}
+
+nlohmann::json rare_checkpoint_json(const nlohmann::json& settings, const std::vector<AmsRun>& finished) {
+  nlohmann::json done = nlohmann::json::array();
+  for (const AmsRun& r : finished) done.push_back(to_json(r));
+  return {{"checkpoint", "escape_rate"}, {"version", version}, {"settings", settings}, {"finished", done}};
+}
+
+std::vector<AmsRun> read_rare_checkpoint(const nlohmann::json& c, const nlohmann::json& settings,
+                                         const std::string& source) {
+  check_checkpoint(c, "escape_rate", settings, source);
+  std::vector<AmsRun> finished;
+  try {
+    const std::uint64_t first = settings.at("first_run").get<std::uint64_t>();
+    const std::uint64_t runs = settings.at("runs").get<std::uint64_t>();
+    std::vector<bool> seen(runs, false);
+    for (const auto& j : c.at("finished")) {
+      AmsRun r = ams_run_from_json(j);
+      if (r.run < first || r.run >= first + runs || seen[r.run - first] || r.cancelled)
+        throw std::invalid_argument("run " + std::to_string(r.run) + " is outside the settings' runs, twice or unfinished");
+      seen[r.run - first] = true;
+      finished.push_back(r);
+    }
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(source + " is a damaged checkpoint: " + e.what());
+  }
+  return finished;
+}
+
+template <class S>
+nlohmann::json rare_event_summary(const EscapeProblem<S>& p, const RareEventSettings& s, const RareEventResult<S>& r) {
+  nlohmann::json settings = rare_event_settings(p, s);
   nlohmann::json cov = nlohmann::json::array();
   for (int i = 0; i < S::dim; ++i) {
     nlohmann::json row = nlohmann::json::array();
@@ -209,13 +282,7 @@ nlohmann::json rare_event_summary(const EscapeProblem<S>& p, const RareEventSett
     cov.push_back(row);
   }
   nlohmann::json runs = nlohmann::json::array();
-  for (const AmsRun& x : r.ams.runs)
-    runs.push_back({{"run", x.run}, {"rate_per_period", x.rate}, {"probability", x.probability},
-                    {"excursion_rate", x.excursion_rate}, {"exits", x.exits}, {"exposure_periods", x.exposure},
-                    {"direct_returned", x.direct_returned}, {"direct_reactive", x.direct_reactive},
-                    {"fail_periods", x.fail_steps}, {"reactive_periods", x.reactive_steps}, {"iterations", x.iterations},
-                    {"trajectories", x.trajectories}, {"steps", x.steps}, {"reached", x.reached}, {"extinct", x.extinct},
-                    {"cancelled", x.cancelled}});
+  for (const AmsRun& x : r.ams.runs) runs.push_back(to_json(x));
   nlohmann::json rate = mean_json(r.ams.rate);
   rate["rate_per_period"] = rate["value"];
   return {{"settings", settings},
@@ -239,7 +306,9 @@ nlohmann::json rare_event_summary(const EscapeProblem<S>& p, const RareEventSett
 
 #define ESCAPADE_INSTANTIATE(M)                                            \
   template void validate<M>(const RareEventSettings&, const M&);          \
-  template RareEventResult<M> rare_event_rate<M>(const EscapeProblem<M>&, const RareEventSettings&, Progress*); \
+  template RareEventResult<M> rare_event_rate<M>(const EscapeProblem<M>&, const RareEventSettings&, Progress*, \
+                                                 const AmsSchedule*);                                   \
+  template nlohmann::json rare_event_settings<M>(const EscapeProblem<M>&, const RareEventSettings&);   \
   template nlohmann::json rare_event_summary<M>(const EscapeProblem<M>&, const RareEventSettings&, const RareEventResult<M>&);
 ESCAPADE_MODELS(ESCAPADE_INSTANTIATE)
 #undef ESCAPADE_INSTANTIATE

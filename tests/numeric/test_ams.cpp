@@ -140,6 +140,41 @@ TEST_CASE("AMS runs are bitwise identical for 1 and 2 threads", "[rare]") {
   CHECK(one.runs[0].probability != one.runs[1].probability);  // the runs are independent
 }
 
+TEST_CASE("AMS runs shared out by a schedule in two parts give the one-call result to the bit", "[rare]") {
+  // escape_rate's checkpoints and MPI processes: runs in any split, in any order, merged by index.
+  OuChain c;
+  c.b = 4.0;
+  AmsSettings s;
+  s.replicas = 40;
+  s.kill = 3;
+  s.runs = 6;
+  s.first_run = 10;
+  s.burn_in = 1000;
+  const AmsResult whole = ams_rate(c, s);
+  std::vector<AmsRun> seen;
+  std::vector<AmsRun> merged;
+  for (const std::vector<std::uint32_t>& part : {std::vector<std::uint32_t>{15, 11, 13}, std::vector<std::uint32_t>{10, 12, 14}}) {
+    AmsSchedule schedule;
+    schedule.runs = part;
+    schedule.finished = [&](const AmsRun& r) { seen.push_back(r); };
+    const AmsResult r = ams_rate(c, s, nullptr, &schedule);
+    CHECK(r.runs.size() == part.size());
+    merged.insert(merged.end(), r.runs.begin(), r.runs.end());
+  }
+  CHECK(seen.size() == 6);
+  const AmsResult again = ams_estimate(merged, false);
+  REQUIRE(again.runs.size() == whole.runs.size());
+  for (std::size_t i = 0; i < whole.runs.size(); ++i) {
+    CHECK(again.runs[i].run == 10 + i);
+    CHECK(again.runs[i].rate == whole.runs[i].rate);
+    CHECK(again.runs[i].steps == whole.runs[i].steps);
+  }
+  CHECK(again.rate.value == whole.rate.value);
+  CHECK(again.rate.standard_error == whole.rate.standard_error);
+  CHECK(again.probability.value == whole.probability.value);
+  CHECK(again.steps == whole.steps);
+}
+
 namespace {
 RareEventSettings splitting(double sigma, const std::string& score, int replicas, int runs) {
   RareEventSettings s;

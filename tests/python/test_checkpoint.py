@@ -117,6 +117,11 @@ def test_a_checkpoint_of_other_settings_or_version_is_refused(escape_mc, referen
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert other.returncode == 2
     assert "sigma" in other.stderr and len(other.stderr.strip().splitlines()) == 1, other.stderr
+    ball = subprocess.run([escape_mc, *ARGS, "--capture-radius=0.05", f"--csv={tmp_path / 'o.csv'}",
+                           f"--json={tmp_path / 'o.json'}", f"--resume={checkpoint}"],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert ball.returncode == 2
+    assert "capture_radius" in ball.stderr and len(ball.stderr.strip().splitlines()) == 1, ball.stderr
     record = json.loads(checkpoint.read_text())
     record["version"] = "0.0.0-other"
     (tmp_path / "old.checkpoint").write_text(json.dumps(record))

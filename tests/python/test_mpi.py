@@ -1,7 +1,8 @@
-"""escape_mc_mpi and basins_mpi (the MPI build, when MPI is there): the same seed gives the
-per-trial CSV and the statistics of the serial escape_mc to the bit for 1, 2 and 3 processes, with
-checkpoint rounds and across a resume with another process count, and the serial basins' labels;
-an error reaches the user as one line."""
+"""escape_mc_mpi, basins_mpi and escape_rate_mpi (the MPI build, when MPI is there): the same seed
+gives the per-trial CSV and the statistics of the serial escape_mc to the bit for 1, 2 and 3
+processes, with checkpoint rounds and across a resume with another process count, the serial
+basins' labels, and the serial escape_rate's runs and rate, also across a resume; an error reaches
+the user as one line."""
 import json
 import os
 import pathlib
@@ -22,10 +23,10 @@ pytestmark = pytest.mark.skipif(not (MPI_BUILD.exists() and MPIRUN),
 ARGS = ["--sigma", "0.0035", "--trials", "96", "--periods", "4000", "--seed", "11", "--no-progress"]
 
 
-def mpirun(n, *args, **kw):
+def mpirun(n, *args, command=MPI_BUILD, **kw):
     env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
-    return subprocess.Popen([MPIRUN, "--oversubscribe", "-n", str(n), str(MPI_BUILD), *args], env=env,
+    return subprocess.Popen([MPIRUN, "--oversubscribe", "-n", str(n), str(command), *args], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
 
 
@@ -109,3 +110,68 @@ def test_basins_over_any_process_count_are_the_serial_ones(tmp_path, n):
     serial, mpi = (json.loads((tmp_path / f"{k}.json").read_text()) for k in ("s", "m"))
     assert mpi["fractions"] == serial["fractions"] and mpi["counts"] == serial["counts"]
     assert mpi["distributed"]["processes"] == n
+
+
+RATE_MPI = ROOT / "build" / "escape_rate_mpi"
+SPLITTING = ["--sigma", "0.0025", "--replicas", "50", "--kill", "5", "--seed", "5", "--no-progress"]
+RATE_ARGS = [*SPLITTING, "--runs", "48"]
+RATE_RESULTS = ("runs", "rate", "probability", "excursion_rate", "iterations", "trajectories", "steps")
+needs_rate_mpi = pytest.mark.skipif(not RATE_MPI.exists(), reason="no MPI build (build/escape_rate_mpi)")
+
+
+@pytest.fixture(scope="module")
+def rate_serial(tmp_path_factory):
+    d = tmp_path_factory.mktemp("rate")
+    subprocess.run([str(ROOT / "build" / "escape_rate"), *RATE_ARGS, f"--json={d / 's.json'}"], check=True,
+                   stdout=subprocess.DEVNULL)
+    return json.loads((d / "s.json").read_text())
+
+
+@needs_rate_mpi
+@pytest.mark.parametrize("n", [1, 2, 3])
+def test_splitting_over_any_process_count_is_the_serial_run(rate_serial, tmp_path, n):
+    p = mpirun(n, *RATE_ARGS, f"--json={tmp_path / 's.json'}", "--checkpoint-every=0.05", command=RATE_MPI)
+    out, err = p.communicate(timeout=300)
+    assert p.returncode == 0, err
+    got = json.loads((tmp_path / "s.json").read_text())
+    for key in RATE_RESULTS:
+        assert got[key] == rate_serial[key], key
+    assert got["distributed"]["processes"] == n
+    assert sum(got["distributed"]["work_items_per_process"]) == 48
+    assert not (tmp_path / "s.json.checkpoint").exists()
+
+
+@needs_rate_mpi
+def test_splitting_stopped_with_two_and_resumed_with_three(tmp_path):
+    args = [*SPLITTING, "--runs", "400"]
+    ref = tmp_path / "ref"
+    ref.mkdir()
+    t0 = time.perf_counter()
+    subprocess.run([str(ROOT / "build" / "escape_rate"), *args, f"--json={ref / 's.json'}"], check=True,
+                   stdout=subprocess.DEVNULL)
+    seconds = time.perf_counter() - t0
+    p = mpirun(2, *args, f"--json={tmp_path / 's.json'}", "--checkpoint-every=0.1", command=RATE_MPI)
+    time.sleep(0.4 * seconds)
+    p.send_signal(signal.SIGINT)
+    p.communicate(timeout=120)
+    checkpoint = tmp_path / "s.json.checkpoint"
+    assert checkpoint.exists()
+    assert json.loads((tmp_path / "s.json").read_text())["interrupted"] is True
+    assert 0 < len(json.loads(checkpoint.read_text())["finished"]) < 400
+    p = mpirun(3, *args, f"--json={tmp_path / 's.json'}", f"--resume={checkpoint}", command=RATE_MPI)
+    out, err = p.communicate(timeout=600)
+    assert p.returncode == 0, err
+    got, want = (json.loads((d / "s.json").read_text()) for d in (tmp_path, ref))
+    for key in RATE_RESULTS:
+        assert got[key] == want[key], key
+
+
+@needs_rate_mpi
+def test_splitting_error_every_process_meets_is_one_line(tmp_path):
+    # Too few periods for the direct run to leave A: every run on every process fails the same way.
+    p = mpirun(3, *RATE_ARGS, "--max-periods", "3", f"--json={tmp_path / 's.json'}", command=RATE_MPI)
+    out, err = p.communicate(timeout=120)
+    assert p.returncode != 0
+    ours = [line for line in err.splitlines() if line.startswith("escape_rate: error")]
+    assert len(ours) == 1 and "left the start set A" in ours[0], err
+    assert not (tmp_path / "s.json").exists()

@@ -92,6 +92,10 @@ Table trials_table(const std::vector<TrialResult>& trials);
 // with its periods and state, to be resumed bit for bit).
 nlohmann::json checkpoint_json(const nlohmann::json& settings, const std::vector<TrialResult>& finished,
                                const std::vector<TrialStart>& pending);
+// A checkpoint's head, any command's: std::invalid_argument naming `source` unless it is `command`'s,
+// made by this version with these settings (the first difference named).
+void check_checkpoint(const nlohmann::json& checkpoint, const std::string& command, const nlohmann::json& settings,
+                      const std::string& source);
 // Reads one back; std::invalid_argument naming `source` when it is not a checkpoint or was made
 // with other settings or another version (the difference named).
 void read_checkpoint(const nlohmann::json& checkpoint, const nlohmann::json& settings, const std::string& source,

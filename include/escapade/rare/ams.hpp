@@ -41,6 +41,9 @@
 #include "escapade/core/rng/normal_stream.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <functional>
+#include <mutex>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -413,47 +416,88 @@ AmsRun ams_run(const C& c, const AmsSettings& s, std::uint32_t run, const Progre
   return out;
 }
 
-// Independent runs over OpenMP threads, each result in its run's slot: the same bits for any
-// thread count. `progress` counts finished runs and stops them at their next iteration when cancelled.
-template <class C>
-AmsResult ams_rate(const C& c, const AmsSettings& s, Progress* progress = nullptr) {
-  validate(s);
+// Which runs a call of ams_rate does and where each goes when finished: escape_rate's checkpoints
+// (the finished runs) and its MPI processes (runs drawn from a counter they share). A run depends
+// only on (seed, run index), so a run stopped midway restarts from its beginning to the same bits.
+struct AmsSchedule {
+  std::vector<std::uint32_t> runs;                // the run indices to do
+  std::function<std::int64_t()> claim;            // the next position in `runs` to do (any thread); past the end: none left
+  std::function<void(const AmsRun&)> finished;    // each run finished here, one call at a time
+};
+
+// The estimates over finished runs (any order; they are taken by run index).
+inline AmsResult ams_estimate(std::vector<AmsRun> runs, bool cancelled) {
+  std::sort(runs.begin(), runs.end(), [](const AmsRun& a, const AmsRun& b) { return a.run < b.run; });
   AmsResult r;
-  r.runs.resize(std::size_t(s.runs));
-  if (progress) progress->total = s.runs;
-  std::string error;
-#if defined(_OPENMP)
-  const int threads = std::max(1, std::min(s.runs, s.threads > 0 ? s.threads : omp_get_max_threads()));
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-#endif
-  for (int i = 0; i < s.runs; ++i) {
-    try {
-      r.runs[std::size_t(i)] = ams_run(c, s, s.first_run + std::uint32_t(i), progress);
-    } catch (const std::exception& e) {
-#if defined(_OPENMP)
-#pragma omp critical(escapade_ams_error)
-#endif
-      error = e.what();
-      if (progress) progress->cancel = true;
-    }
-    if (progress) progress->add(1);
-  }
-  if (!error.empty()) throw std::runtime_error(error);
+  r.cancelled = cancelled;
   std::vector<double> p, nu, rate;
-  for (const AmsRun& run : r.runs) {
-    r.cancelled = r.cancelled || run.cancelled;
+  for (const AmsRun& run : runs) {
     r.iterations += run.iterations;
     r.trajectories += run.trajectories;
     r.steps += run.steps;
-    if (run.cancelled) continue;
     p.push_back(run.probability);
     nu.push_back(run.excursion_rate);
     rate.push_back(run.rate);
   }
+  r.runs = std::move(runs);
   r.probability = run_mean(p);
   r.excursion_rate = run_mean(nu);
   r.rate = run_mean(rate);
   return r;
+}
+
+// Independent runs over OpenMP threads (by default the settings' runs, else the schedule's); the
+// result holds the runs finished here, by run index: the same bits for any thread count.
+// `progress` counts finished runs and stops the runs at their next iteration when cancelled
+// (result.cancelled; the runs stopped are left out).
+template <class C>
+AmsResult ams_rate(const C& c, const AmsSettings& s, Progress* progress = nullptr, const AmsSchedule* schedule = nullptr) {
+  validate(s);
+  std::vector<std::uint32_t> own;
+  if (!schedule)
+    for (int i = 0; i < s.runs; ++i) own.push_back(s.first_run + std::uint32_t(i));
+  const std::vector<std::uint32_t>& todo = schedule ? schedule->runs : own;
+  std::atomic<std::int64_t> next{0};
+  const auto claim = [&]() -> std::int64_t {
+    return schedule && schedule->claim ? schedule->claim() : next.fetch_add(1);
+  };
+  if (progress) progress->total = std::int64_t(todo.size());
+  std::vector<AmsRun> done;
+  std::mutex mutex;
+  std::string error;
+  std::atomic<bool> failed{false}, ended{false}, stopped{false};
+#if defined(_OPENMP)
+  const int threads = std::max(1, std::min(int(std::max<std::size_t>(todo.size(), 1)), s.threads > 0 ? s.threads : omp_get_max_threads()));
+#pragma omp parallel num_threads(threads)
+#endif
+  for (;;) {
+    if (failed || (progress && progress->cancelled())) break;
+    const std::int64_t at = claim();
+    if (at < 0 || at >= std::int64_t(todo.size())) {
+      ended = true;
+      break;
+    }
+    try {
+      const AmsRun run = ams_run(c, s, todo[std::size_t(at)], progress);
+      if (run.cancelled) {
+        stopped = true;
+        continue;
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      done.push_back(run);
+      if (schedule && schedule->finished) schedule->finished(run);
+      if (progress) progress->add(1);
+    } catch (const std::exception& e) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      error = e.what();
+      failed = true;
+      if (progress) progress->cancel = true;
+    }
+  }
+  if (!error.empty()) throw std::runtime_error(error);
+  // Stopped: a run left midway, or runs never claimed.
+  const bool cancelled = stopped || (progress && progress->cancelled() && !ended);
+  return ams_estimate(std::move(done), cancelled);
 }
 
 }  // namespace escapade

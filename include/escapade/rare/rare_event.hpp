@@ -57,9 +57,25 @@ template <class S>
 void validate(const RareEventSettings& settings, const S& model);
 
 // `progress` counts finished runs; cancelled, the runs stop at their next iteration (result.ams.cancelled).
+// `schedule` (escape_rate's checkpoints and MPI processes): which runs, and each one as it ends;
+// result.ams then holds the runs finished in this call.
 template <class S>
 RareEventResult<S> rare_event_rate(const EscapeProblem<S>& problem, const RareEventSettings& settings,
-                                   Progress* progress = nullptr);
+                                   Progress* progress = nullptr, const AmsSchedule* schedule = nullptr);
+
+// The summary's "settings": everything a run's results depend on, with the version (threads aside).
+template <class S>
+nlohmann::json rare_event_settings(const EscapeProblem<S>& problem, const RareEventSettings& settings);
+
+// One run as the summary's "runs" hold it, and back (std::invalid_argument on a damaged record).
+nlohmann::json to_json(const AmsRun& run);
+AmsRun ams_run_from_json(const nlohmann::json& j);
+
+// escape_rate's checkpoint: its settings (a resume must match them) and the runs finished. A run
+// not finished restarts from its beginning, to the same bits.
+nlohmann::json rare_checkpoint_json(const nlohmann::json& settings, const std::vector<AmsRun>& finished);
+std::vector<AmsRun> read_rare_checkpoint(const nlohmann::json& checkpoint, const nlohmann::json& settings,
+                                         const std::string& source);
 
 // escape_rate's summary, the one record of a splitting run (Python gets the same keys):
 // {"settings", "problem", "start_set", "rate", "probability", "excursion_rate", "iterations",
