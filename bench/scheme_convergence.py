@@ -10,6 +10,7 @@ and the median with their 95% intervals, the rate's bias against the limit with 
 drawn as a plot.
 
     .venv/bin/python bench/scheme_convergence.py [--quick] [--json out/schemes.json] [--plot out/schemes.png]
+        [--sigma 0.0035 ...] [--schemes ou-strang baoab] [--steps 256 128 64]   # a part of the full ladder
 """
 from __future__ import annotations
 
@@ -58,21 +59,26 @@ def main():
     p.add_argument("--json", help="write the table as JSON")
     p.add_argument("--plot", help="draw the bias against the steps per period (PNG)")
     p.add_argument("--sigma", type=float, nargs="+", default=[0.0035, 0.0045, 0.006])
+    p.add_argument("--schemes", nargs="+", choices=SCHEMES, default=SCHEMES, help="the schemes to run (all)")
+    p.add_argument("--steps", type=int, nargs="+", help="the large-step ladder (default 1024 .. 32 quick, 2048 .. 32 full)")
     a = p.parse_args()
     model = escapade.Duffing()
     trials = 2000 if a.quick else 20000
     ladder = [1024, 256, 128, 64, 32] if a.quick else [2048, 512, 256, 128, 64, 32]
+    finest = ladder[0]  # the limit comes from ou-strang at finest / 2 and finest, whatever the ladder run
+    if a.steps:
+        ladder = sorted(a.steps, reverse=True)
     rows, limits = [], {}
     for sigma in a.sigma:
         horizon = 8000 if sigma < 0.004 else 4000
-        ref = [run(model, sigma, "ou-strang", s, trials, horizon, 101) for s in (ladder[0] // 2, ladder[0])]
+        ref = [run(model, sigma, "ou-strang", s, trials, horizon, 101) for s in (finest // 2, finest)]
         limits[sigma] = limit(*ref)
         print(f"sigma {sigma:g}: limit {limits[sigma]['rate']:.5g} +- {limits[sigma]['rate_se']:.2g} "
               f"(ou-strang at {ref[0]['steps_per_period']} and {ref[1]['steps_per_period']} steps)", flush=True)
-        for scheme in SCHEMES:
+        for scheme in a.schemes:
             steps = list(ladder)
             n = trials
-            if scheme == "euler-maruyama":  # first order with anti-damping omega^2 dt: it needs small steps
+            if scheme == "euler-maruyama" and not a.steps:  # first order with anti-damping omega^2 dt: it needs small steps
                 steps = ([] if a.quick else [PAPER_STEPS]) + [16384, 4096, 1024]
             for s in steps:
                 cost_trials = n if s <= 2048 else max(2000, n // 10) if s <= 16384 else 2000
@@ -101,7 +107,8 @@ def main():
         import matplotlib.pyplot as plt
         fig, axes = plt.subplots(1, len(a.sigma), figsize=(5 * len(a.sigma), 4.2), squeeze=False)
         for ax, sigma in zip(axes[0], a.sigma):
-            for scheme, marker in zip(SCHEMES, "osD^"):
+            for scheme in a.schemes:
+                marker = dict(zip(SCHEMES, "osD^"))[scheme]
                 sel = [r for r in rows if r["sigma"] == sigma and r["scheme"] == scheme and r["bias"] is not None]
                 x = np.array([r["steps_per_period"] for r in sel])
                 y = 100 * np.array([r["bias"] for r in sel])

@@ -196,7 +196,7 @@ int run(int argc, char** argv, Session& session) {
     if (!session.root()) return all_done ? 0 : cli::interrupted_exit_code();
   }
 #else
-  {
+  try {
     std::mutex mutex;
     schedule.finished = [&](const AmsRun& r) {
       const std::lock_guard<std::mutex> lock(mutex);
@@ -212,6 +212,9 @@ int run(int argc, char** argv, Session& session) {
       write_checkpoint(copy);
     });
     result = rare_event_rate(problem, settings, &p, &schedule);
+  } catch (...) {
+    if (finished.size() > earlier.size()) write_checkpoint(finished);  // a failing run loses only itself
+    throw;
   }
   (void)slot_of;
 #endif
