@@ -10,7 +10,7 @@ debian_packages=(
   catch2 libcli11-dev nlohmann-json3-dev
   python3-dev python3-venv
 )
-# --mpi (or ESCAPADE_MPI=ON): OpenMPI too, for escape_mc_mpi (built whenever MPI is found).
+# --mpi (or ESCAPADE_MPI=ON): OpenMPI too, for escape_mc_mpi, basins_mpi and escape_rate_mpi (built whenever MPI is found).
 if [[ "${1:-}" == "--mpi" || "${ESCAPADE_MPI:-}" == "ON" ]]; then
   debian_packages+=(libopenmpi-dev openmpi-bin)
 fi
