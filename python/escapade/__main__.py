@@ -9,7 +9,8 @@ def main(argv=None):
         print("usage: python -m escapade reproduce --out DIR [--quick] [--only FIGURE ...]\n"
               "       python -m escapade plot FILE... [--out PICTURE]\n\n"
               "commands:\n  reproduce   the paper's simulation figures as PNG and PDF, their data and report.md\n"
-              "  plot        the natural picture of outputs of escape_mc, basins, frequency_response, quasipotential")
+              "  plot        the natural picture of outputs of escape_mc, escape_rate, basins, frequency_response,\n"
+              "              quasipotential")
         return 0 if argv else 2
     if argv[0] == "reproduce":
         from .reproduce import main as reproduce

@@ -102,6 +102,12 @@ def _json_settings(candidate):
 
 
 def _kind_of(record: dict) -> str:
+    if "checkpoint" in record and "finished" in record:
+        command = record["checkpoint"]
+        raise ValueError(f"a checkpoint of {command}, not its output: `{command} ... --resume FILE` continues the run "
+                         "and writes the output")
+    if isinstance(record.get("settings"), dict) and record["settings"].get("method") == "splitting" and "rate" in record:
+        return "escape_rate"
     if "statistics" in record and "problem" in record:
         return "escape_mc"
     if "legend" in record and "fractions" in record:
@@ -112,7 +118,7 @@ def _kind_of(record: dict) -> str:
         return "quasipotential"
     if "analytic" in record and "input" in record:
         return "sysid"
-    raise ValueError("not an output of escape_mc, basins, frequency_response, quasipotential or sysid")
+    raise ValueError("not an output of escape_mc, escape_rate, basins, frequency_response, quasipotential or sysid")
 
 
 def _quasipotential(record: dict, path: pathlib.Path) -> QuasipotentialRun:
@@ -167,6 +173,9 @@ def _from_record(record: dict, path: pathlib.Path):
         return BasinsResult(record)
     if kind == "quasipotential":
         return _quasipotential(record, path)
+    if kind == "escape_rate":
+        from ._rare import RareEventResult
+        return RareEventResult(record)
     return SysidResult(record)
 
 
@@ -181,9 +190,10 @@ def load(path):
     quasipotential: PREFIX.json -> QuasipotentialRun, each direction a QuasipotentialResult (as
     quasipotential returns, the paths read from their CSVs) and 'curve' a QuasipotentialCurveResult;
     PREFIX_path_<direction>_<method>.csv -> PathResult; PREFIX_curve.csv -> QuasipotentialCurveResult.
+    escape_rate: its JSON summary -> RareEventResult, as rare_event_rate returns.
     sysid: its JSON -> SysidResult. The model of any of them: escapade.model_from_dict(result), or
     Duffing(**result.settings.model) for a Duffing run (sysid, basins, quasipotential: result.model).
-    Raises ValueError for a file no command writes.
+    Raises ValueError for a file no command writes (and for a checkpoint, which --resume reads).
     """
     path = pathlib.Path(os.fspath(path))
     suffix = path.suffix.lower()
@@ -192,7 +202,7 @@ def load(path):
         if not sidecar.is_file():
             raise ValueError(f"{path}: the basins labels need their sidecar {sidecar.name} beside them")
         return _from_record(json.loads(sidecar.read_text()), sidecar)
-    if suffix == ".json":
+    if suffix in (".json", ".checkpoint"):  # a checkpoint is JSON too: refused with what reads it
         record = json.loads(path.read_text())
         if not isinstance(record, dict):
             raise ValueError(f"{path}: not an output of escapade's commands")

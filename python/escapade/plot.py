@@ -239,17 +239,56 @@ def survival_runs(ax, runs, labels=None, confidence=0.95):
     ax.legend(fontsize=8)
 
 
+def splitting_runs(ax, r):
+    """One escape_rate result: each independent run's rate, their mean and its 95% interval."""
+    runs = r["runs"]
+    rate = r["rate"]
+    ax.plot([x["run"] for x in runs], [x["rate_per_period"] for x in runs], "o", color="0.3", ms=4,
+            label=f"{len(runs)} independent runs")
+    ax.axhspan(rate["lower"], rate["upper"], color="C0", alpha=0.2, label="95% interval of the mean")
+    ax.axhline(rate["value"], color="C0", label=f"mean {rate['value']:.4g} per period")
+    ax.set_xlabel("run")
+    ax.set_ylabel("escape rate per forcing period")
+    s = r["settings"]
+    ax.set_title(f"Splitting, sigma = {s['sigma']:g}, start {s['start']}, {s['replicas']} replicas, score {s['score']}",
+                 fontsize=10)
+    ax.legend(fontsize=8)
+
+
+def splitting_arrhenius(ax, results):
+    """Several escape_rate results: ln(rate) against 1/sigma^2 with the 95% intervals, and the
+    least-squares line, whose slope is -U (rate ~ C exp(-U / sigma^2))."""
+    inv = np.array([1.0 / r["settings"]["sigma"] ** 2 for r in results])
+    rate = np.array([r["rate"]["value"] for r in results])
+    low = np.array([max(r["rate"]["lower"], 1e-300) for r in results])
+    high = np.array([r["rate"]["upper"] for r in results])
+    y = np.log(rate)
+    ax.errorbar(inv, y, yerr=[y - np.log(low), np.log(high) - y], fmt="o", color="C0", capsize=3,
+                label="splitting (escape_rate), 95% intervals")
+    if len(results) > 1:
+        slope, intercept = np.polyfit(inv, y, 1)
+        grid = np.linspace(inv.min(), inv.max(), 50)
+        ax.plot(grid, slope * grid + intercept, "-", color="C3", label=f"fit: U = {-slope:.4g}")
+    ax.set_xlabel(r"$1/\sigma^2$")
+    ax.set_ylabel("ln(escape rate per forcing period)")
+    ax.set_title("Escape rate against the noise (Arrhenius)", fontsize=10)
+    ax.legend(fontsize=8)
+
+
 def _kind(result):
     from . import _results as R
+    from ._rare import RareEventResult
 
+    if isinstance(result, RareEventResult):
+        return "escape_rate"
     for cls, kind in ((R.EnsembleResult, "escape_mc"), (R.BasinsResult, "basins"),
                       (R.FrequencyResponseResult, "frequency_response"), (R.QuasipotentialRun, "quasipotential"),
                       (R.QuasipotentialResult, "quasipotential"), (R.PathResult, "path"),
                       (R.QuasipotentialCurveResult, "quasipotential_curve")):
         if isinstance(result, cls):
             return kind
-    raise ValueError(f"no picture for a {type(result).__name__} (escape_mc, basins, frequency_response and "
-                     "quasipotential outputs have one)")
+    raise ValueError(f"no picture for a {type(result).__name__} (escape_mc, escape_rate, basins, frequency_response "
+                     "and quasipotential outputs have one)")
 
 
 def _frequency_response_result(ax, fr):
@@ -304,15 +343,16 @@ def _paths(ax, directions):
 
 def draw(results, ax=None):
     """The natural picture of one or several results (escapade.load's or the API's): survival curves
-    with bands for escape_mc runs (several overlaid), a basin map, a frequency response with its
+    with bands for escape_mc runs (several overlaid), an escape_rate run's runs and mean (several:
+    the Arrhenius plot with its fitted barrier), a basin map, a frequency response with its
     folds, escape paths, or the barriers against frequency. Several results must be of one kind
     (escape_mc runs) to share one picture. Returns the matplotlib Figure."""
     import matplotlib.pyplot as plt
 
     results = list(results) if isinstance(results, (list, tuple)) else [results]
     kinds = {_kind(r) for r in results}
-    if len(kinds) > 1 or (len(results) > 1 and kinds != {"escape_mc"}):
-        raise ValueError("several results share a picture only when all are escape_mc runs")
+    if len(kinds) > 1 or (len(results) > 1 and kinds not in ({"escape_mc"}, {"escape_rate"})):
+        raise ValueError("several results share a picture only when all are escape_mc runs or all escape_rate runs")
     kind = kinds.pop()
     if ax is None:
         fig, ax = plt.subplots(figsize=(7.0, 5.0))
@@ -320,6 +360,11 @@ def draw(results, ax=None):
     r = results[0]
     if kind == "escape_mc":
         survival_runs(ax, results)
+    elif kind == "escape_rate":
+        if len(results) == 1:
+            splitting_runs(ax, r)
+        else:
+            splitting_arrhenius(ax, results)
     elif kind == "basins":
         _basins_result(ax, r)
     elif kind == "frequency_response":
@@ -349,9 +394,10 @@ def main(argv=None):
 
     p = argparse.ArgumentParser(prog="python -m escapade plot",
                                 description="Draw any output of escapade's commands: survival curves with bands "
-                                            "(one or several escape_mc runs), a basin map, a frequency response with "
+                                            "(one or several escape_mc runs), splitting rates (one escape_rate run, or "
+                                            "several as an Arrhenius plot), a basin map, a frequency response with "
                                             "its folds, escape paths, the barriers against frequency.")
-    p.add_argument("files", nargs="+", help="outputs of escape_mc, basins, frequency_response or quasipotential")
+    p.add_argument("files", nargs="+", help="outputs of escape_mc, escape_rate, basins, frequency_response or quasipotential")
     p.add_argument("--out", help="the picture to write (.png, .pdf, .svg); default: FILE's name with .png")
     a = p.parse_args(argv)
     import matplotlib

@@ -151,3 +151,64 @@ def test_plot_draws_each_runs_kaplan_meier_with_its_band(mc_files, tmp_path):
     described = json.loads(Image.open(tmp_path / "survival.png").text["Description"])
     assert [r["sigma"] for r in described["results"]] == [s for _, _, s in mc_files]
     assert all(r["seed"] == 3 and r["scheme"] == "ou-strang" for r in described["results"])
+
+
+@pytest.fixture(scope="module")
+def rate_files(tmp_path_factory):
+    """escape_rate at three noise levels, small: 6 runs of 40 replicas each."""
+    out = tmp_path_factory.mktemp("rate")
+    files = []
+    for sigma in (0.0045, 0.004, 0.0035):
+        path = out / f"rate_{sigma}.json"
+        r = subprocess.run([built("escape_rate"), f"--sigma={sigma}", "--replicas=40", "--kill=2", "--runs=6",
+                            "--seed=3", "--no-progress", f"--json={path}"], capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, r.stderr
+        files.append((path, sigma))
+    return files
+
+
+def test_escape_rate_json_loads_as_rare_event_rate_returns(rate_files, paper_model, tmp_path):
+    path, sigma = rate_files[0]
+    loaded = escapade.load(path)
+    direct = escapade.rare_event_rate(paper_model, sigma, replicas=40, kill=2, runs=6, seed=3, progress=False)
+    assert type(loaded) is type(direct) is escapade.RareEventResult
+    assert set(loaded) == set(direct)
+    for key in ("rate", "probability", "excursion_rate", "runs", "iterations", "steps", "start_set", "problem"):
+        _same(loaded[key], direct[key], key)
+    assert loaded.rate.value == direct.rate["value"] and loaded.settings.sigma == sigma
+    # A checkpoint is not an output: load says what reads it.
+    (tmp_path / "c.checkpoint").write_text(json.dumps({"checkpoint": "escape_rate", "version": "x", "settings": {},
+                                                       "finished": []}))
+    with pytest.raises(ValueError, match="--resume"):
+        escapade.load(tmp_path / "c.checkpoint")
+
+
+def test_plot_draws_the_splitting_runs_and_the_arrhenius_line(rate_files, tmp_path):
+    """One escape_rate run: its runs' rates and the mean's interval; several: ln(rate) against
+    1/sigma^2 with the least-squares slope -U, the barrier the legend states."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import escapade.plot
+
+    one = escapade.load(rate_files[0][0])
+    ax = escapade.plot.draw(one).axes[0]
+    np.testing.assert_array_equal(ax.get_lines()[0].get_ydata(), [r["rate_per_period"] for r in one.runs])
+    band = ax.patches[0]  # axhspan: a Rectangle (a Polygon before matplotlib 3.9)
+    ys = [band.get_y(), band.get_y() + band.get_height()] if hasattr(band, "get_height") else band.get_xy()[:, 1]
+    assert np.isclose(min(ys), one.rate.lower) and np.isclose(max(ys), one.rate.upper)
+    runs = [escapade.load(p) for p, _ in rate_files]
+    ax = escapade.plot.draw(runs).axes[0]
+    inv = np.array([1 / s ** 2 for _, s in rate_files])
+    y = np.log([r.rate.value for r in runs])
+    fit = ax.get_lines()[-1]  # after the errorbar's markers
+    # the line is the least-squares fit through the points: its slope from its own ends
+    (x0, x1), (y0, y1) = fit.get_xdata()[[0, -1]], fit.get_ydata()[[0, -1]]
+    slope = (y1 - y0) / (x1 - x0)
+    residual = y - (y0 + slope * (inv - x0))
+    assert abs(residual.sum()) < 1e-9 and abs((residual * inv).sum()) < 1e-9 * inv.max()  # the normal equations
+    assert f"fit: U = {-slope:.4g}" in [t.get_text() for t in ax.get_legend().get_texts()]
+    assert -slope > 0  # escapes get rarer as the noise falls
+    r = subprocess.run([sys.executable, "-m", "escapade", "plot", *[str(p) for p, _ in rate_files], "--out",
+                        str(tmp_path / "arrhenius.png")], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "arrhenius.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
