@@ -10,7 +10,7 @@ and the median with their 95% intervals, the rate's bias against the limit with 
 drawn as a plot.
 
     .venv/bin/python bench/scheme_convergence.py [--quick] [--json out/schemes.json] [--plot out/schemes.png]
-        [--sigma 0.0035 ...] [--schemes ou-strang baoab] [--steps 256 128 64]   # a part of the full ladder
+        [--sigma 0.0035 ...] [--schemes ou-strang baoab] [--steps 256 128 64] [--trials N]  # a part of the ladder
 """
 from __future__ import annotations
 
@@ -60,10 +60,11 @@ def main():
     p.add_argument("--plot", help="draw the bias against the steps per period (PNG)")
     p.add_argument("--sigma", type=float, nargs="+", default=[0.0035, 0.0045, 0.006])
     p.add_argument("--schemes", nargs="+", choices=SCHEMES, default=SCHEMES, help="the schemes to run (all)")
+    p.add_argument("--trials", type=int, help="trials per point (default 20000, quick 2000)")
     p.add_argument("--steps", type=int, nargs="+", help="the large-step ladder (default 1024 .. 32 quick, 2048 .. 32 full)")
     a = p.parse_args()
     model = escapade.Duffing()
-    trials = 2000 if a.quick else 20000
+    trials = a.trials or (2000 if a.quick else 20000)
     ladder = [1024, 256, 128, 64, 32] if a.quick else [2048, 512, 256, 128, 64, 32]
     finest = ladder[0]  # the limit comes from ou-strang at finest / 2 and finest, whatever the ladder run
     if a.steps:
