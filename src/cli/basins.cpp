@@ -77,21 +77,10 @@ int run(int argc, char** argv, Session& session) {
   check_outputs({npy_path, json_path}, {"--out-prefix's .npy", "--out-prefix's .json"}, cli::model_inputs(app));
   cli::catch_stop_signals();
   std::optional<AtomicFile> npy, json;
-  std::string open_error;
-  if (session.root()) try {
-      npy.emplace(npy_path);
-      json.emplace(json_path);
-    } catch (const std::exception& e) {
-      open_error = e.what();
-    }
+  if (!cli::open_outputs(session, {{&npy, npy_path}, {&json, json_path}})) return 2;
   Progress p;
   BasinResult<S> r;
 #ifdef ESCAPADE_WITH_MPI
-  if (cli::mpi::any(!open_error.empty())) {  // every rank stops, rank 0 says why
-    if (session.root()) throw std::runtime_error(open_error);
-    return 2;
-  }
-  session.start_work();
   {
     // Chunks of grid points from rank 0's counter; then each point's label is the one rank that
     // decided it (the others hold "undetermined", the largest label): the minimum over ranks.
@@ -110,7 +99,6 @@ int run(int argc, char** argv, Session& session) {
   r.fractions.clear();
   for (std::int64_t c : r.counts) r.fractions.push_back(double(c) / double(r.labels.size()));
 #else
-  if (!open_error.empty()) throw std::runtime_error(open_error);
   {
     const cli::Watcher watcher(p, progress);
     r = compute_basins(model, stable, s, &p);

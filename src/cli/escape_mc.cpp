@@ -114,26 +114,12 @@ int run(int argc, char** argv, Session& session) {
   } else {
     for (std::uint32_t i = 0; i < settings.trials; ++i) pending.push_back(TrialStart{settings.first_trial + i, 0, {}});
   }
-  // Open the outputs before the long run: an unwritable path fails now, and leaves nothing.
   std::optional<AtomicFile> csv, json;
-  std::string open_error;
-  if (session.root()) try {
-      csv.emplace(csv_path);
-      json.emplace(json_path);
-    } catch (const std::exception& e) {
-      open_error = e.what();
-    }
+  if (!cli::open_outputs(session, {{&csv, csv_path}, {&json, json_path}})) return 2;
 #ifdef ESCAPADE_WITH_MPI
-  if (cli::mpi::any(!open_error.empty())) {  // every rank stops, rank 0 says why
-    if (session.root()) throw std::runtime_error(open_error);
-    return 2;
-  }
-  session.start_work();
   std::vector<std::int64_t> items_per_rank(std::size_t(session.size()), 0);
   if (session.root())
     std::fprintf(stderr, "escape_mc: %d MPI processes share the trials (rank 0 gathers and writes)\n", session.size());
-#else
-  if (!open_error.empty()) throw std::runtime_error(open_error);
 #endif
 
   cli::catch_stop_signals();

@@ -138,25 +138,12 @@ int run(int argc, char** argv, Session& session) {
     file.stream() << rare_checkpoint_json(record, finished).dump() << "\n";
     file.commit();
   };
-  // The output opens before the run: an unwritable path fails now, and leaves nothing.
   std::optional<AtomicFile> json;
-  std::string open_error;
-  if (session.root()) try {
-      json.emplace(json_path);
-    } catch (const std::exception& e) {
-      open_error = e.what();
-    }
+  if (!cli::open_outputs(session, {{&json, json_path}})) return 2;
 #ifdef ESCAPADE_WITH_MPI
-  if (cli::mpi::any(!open_error.empty())) {  // every rank stops, rank 0 says why
-    if (session.root()) throw std::runtime_error(open_error);
-    return 2;
-  }
-  session.start_work();
   if (session.root())
     std::fprintf(stderr, "escape_rate: %d MPI processes share the %zu runs (rank 0 gathers and writes)\n", session.size(),
                  schedule.runs.size());
-#else
-  if (!open_error.empty()) throw std::runtime_error(open_error);
 #endif
 
   cli::catch_stop_signals();

@@ -176,7 +176,7 @@ nlohmann::json to_json(const EscapeStatistics& s) {
 }
 
 template <class S>
-nlohmann::json run_settings(const EscapeProblem<S>& p, const EnsembleSettings& s, const StepGrid& grid, double tail_start) {
+nlohmann::json noise_settings(const EscapeProblem<S>& p, const EnsembleSettings& s, const StepGrid& grid) {
   return {{"version", version},
           {"model", to_json(p.model)},
           {"period", period(p.model)},
@@ -186,13 +186,19 @@ nlohmann::json run_settings(const EscapeProblem<S>& p, const EnsembleSettings& s
           {"steps_per_period_requested", s.steps_per_period},
           {"dt_eff", grid.dt},
           {"steps_per_period", grid.steps_per_period},
-          {"periods", s.periods},
-          {"trials", s.trials},
-          {"first_trial", s.first_trial},
           {"seed", s.seed},
-          {"rng", "philox4x32-10, key (trial, seed lo), counter (draw in period / 4, period, seed hi, stream 0), box-muller"},
-          {"start", to_string(p.start)},
-          {"tail_start", tail_start}};
+          {"start", to_string(p.start)}};
+}
+
+template <class S>
+nlohmann::json run_settings(const EscapeProblem<S>& p, const EnsembleSettings& s, const StepGrid& grid, double tail_start) {
+  nlohmann::json j = noise_settings(p, s, grid);
+  j["periods"] = s.periods;
+  j["trials"] = s.trials;
+  j["first_trial"] = s.first_trial;
+  j["rng"] = "philox4x32-10, key (trial, seed lo), counter (draw in period / 4, period, seed hi, stream 0), box-muller";
+  j["tail_start"] = tail_start;
+  return j;
 }
 
 template <class S>
@@ -487,6 +493,7 @@ nlohmann::json to_json(const FitResult& f) {
   template M model_from_json<M>(const nlohmann::json&, const std::string&, M);                                  \
   template nlohmann::json to_json<M>(const PeriodicOrbit<M>&);                                                 \
   template nlohmann::json to_json<M>(const EscapeProblem<M>&);                                                 \
+  template nlohmann::json noise_settings<M>(const EscapeProblem<M>&, const EnsembleSettings&, const StepGrid&);      \
   template nlohmann::json run_settings<M>(const EscapeProblem<M>&, const EnsembleSettings&, const StepGrid&, double); \
   template EscapeStatistics run_statistics<M>(const EscapeProblem<M>&, const EnsembleSettings&, const EnsembleRun&,   \
                                               double);                                                        \

@@ -185,30 +185,21 @@ nlohmann::json mean_json(const RunMean& m, double scale = 1.0) {
 template <class S>
 nlohmann::json rare_event_settings(const EscapeProblem<S>& p, const RareEventSettings& s) {
   const AmsSettings& a = s.ams;
-  const StepGrid grid = step_grid(ensemble_settings(s), p.model);
-  return {{"version", version},
-          {"method", "splitting"},
-          {"model", to_json(p.model)},
-          {"period", period(p.model)},
-          {"sigma", s.sigma},
-          {"scheme", s.scheme},
-          {"dt_requested", s.dt},
-          {"steps_per_period_requested", s.steps_per_period},
-          {"dt_eff", grid.dt},
-          {"steps_per_period", grid.steps_per_period},
-          {"seed", a.seed},
-          {"rng", "philox4x32-10 as escape_mc's, seed replaced by splitmix64(seed, run, tag, iteration), trial by the replica; "
-                  "survivors drawn from stream 1"},
-          {"start", to_string(p.start)},
-          {"score", s.score},
-          {"start_level", s.start_level},
-          {"replicas", a.replicas},
-          {"kill", a.kill},
-          {"runs", a.runs},
-          {"first_run", a.first_run},
-          {"burn_in", burn_in_periods(p, s)},
-          {"max_iterations", a.max_iterations},
-          {"max_steps", a.max_steps}};
+  const EnsembleSettings e = ensemble_settings(s);
+  nlohmann::json j = noise_settings(p, e, step_grid(e, p.model));
+  j["method"] = "splitting";
+  j["rng"] = "philox4x32-10 as escape_mc's, seed replaced by splitmix64(seed, run, tag, iteration), trial by the replica; "
+             "survivors drawn from stream 1";
+  j["score"] = s.score;
+  j["start_level"] = s.start_level;
+  j["replicas"] = a.replicas;
+  j["kill"] = a.kill;
+  j["runs"] = a.runs;
+  j["first_run"] = a.first_run;
+  j["burn_in"] = burn_in_periods(p, s);
+  j["max_iterations"] = a.max_iterations;
+  j["max_steps"] = a.max_steps;
+  return j;
 }
 
 nlohmann::json to_json(const AmsRun& x) {

@@ -68,6 +68,11 @@ nlohmann::json to_json(const QuantileEstimate& q);
 nlohmann::json to_json(const RateEstimate& r);
 nlohmann::json to_json(const EscapeStatistics& s);
 
+// The keys every noisy record (escape_mc's, escape_rate's) shares: version, model, period, sigma,
+// scheme, the step asked for and the one taken, seed and start attractor.
+template <class S>
+nlohmann::json noise_settings(const EscapeProblem<S>& problem, const EnsembleSettings& settings, const StepGrid& grid);
+
 // Everything that determines a run's numbers: model, noise, scheme, grid, seed, trials, version.
 template <class S>
 nlohmann::json run_settings(const EscapeProblem<S>& problem, const EnsembleSettings& settings, const StepGrid& grid,
