@@ -71,31 +71,22 @@ def main():
     m = escapade.Duffing()
     out = {"version": escapade.__version__, "model": {k: getattr(m, k) for k in ("eta", "alpha", "beta", "F", "Omega")}}
     parts = a.parts.split(",")
-    if "high" in parts:
-        rows = [splitting(m, float(s), "high", a.replicas, a.runs) for s in a.high_sigmas.split(",")]
-        out["high_to_low"] = rows
-        print("high -> low, splitting (distance score), Omega = 0.9:")
+    for part, start, key, label, sigmas, U in (("high", "high", "high_to_low", "high -> low", a.high_sigmas, U_HIGH_LOW),
+                                               ("low", "low", "low_to_high", "low -> high", a.low_sigmas, U_LOW_HIGH)):
+        if part not in parts:
+            continue
+        rows = [splitting(m, float(s), start, a.replicas, a.runs) for s in sigmas.split(",")]
+        out[key] = rows
+        print(f"{label}, splitting (distance score), Omega = 0.9:")
         print(f"{'sigma':>8} {'U/s^2':>6} {'rate/period':>11} {'rel.err':>7} {'p':>9} {'wall s':>7}")
         for r in rows:
-            print(f"{r['sigma']:8.5f} {U_HIGH_LOW / r['sigma']**2:6.1f} {r['rate']:11.4g} {r['relative_error']:7.3f} "
+            print(f"{r['sigma']:8.5f} {U / r['sigma']**2:6.1f} {r['rate']:11.4g} {r['relative_error']:7.3f} "
                   f"{r['probability']:9.3g} {r['wall_seconds']:7.1f}")
         if len(rows) >= 2:
-            fit = arrhenius(rows, U_HIGH_LOW)
-            out["high_to_low_slope"] = fit
+            fit = arrhenius(rows, U)
+            out[f"{key}_slope"] = fit
             print(f"Arrhenius slope over sigma {fit['sigmas']}: U = {fit['fitted_U']:.5g} "
-                  f"(minimum action {U_HIGH_LOW:.5g}, {100 * fit['relative_difference']:+.1f}%)")
-    if "low" in parts:
-        rows = [splitting(m, float(s), "low", a.replicas, a.runs) for s in a.low_sigmas.split(",")]
-        out["low_to_high"] = rows
-        print("low -> high, splitting (distance score), Omega = 0.9:")
-        for r in rows:
-            print(f"{r['sigma']:8.5f} {U_LOW_HIGH / r['sigma']**2:6.1f} {r['rate']:11.4g} {r['relative_error']:7.3f} "
-                  f"{r['probability']:9.3g} {r['wall_seconds']:7.1f}")
-        if len(rows) >= 2:
-            fit = arrhenius(rows, U_LOW_HIGH)
-            out["low_to_high_slope"] = fit
-            print(f"Arrhenius slope over sigma {fit['sigmas']}: U = {fit['fitted_U']:.5g} "
-                  f"(minimum action {U_LOW_HIGH:.5g}, {100 * fit['relative_difference']:+.1f}%)")
+                  f"(minimum action {U:.5g}, {100 * fit['relative_difference']:+.1f}%)")
     if "cost" in parts:
         s = a.cost_sigma
         sp = splitting(m, s, "high", a.replicas, a.runs)

@@ -168,6 +168,7 @@ def rare_event_rate(model: Model, sigma: float, *, score: str = "distance", repl
     covariance, covariance_source, saddle_quasipotential}, rate {rate_per_period, value,
     standard_error, lower, upper, confidence, runs}, probability, excursion_rate (each {value,
     standard_error, lower, upper, confidence, runs}), iterations, trajectories, steps,
-    steps_integrated, runs (per run: rate_per_period, probability, excursion_rate, exits,
-    exposure_periods, fail_periods, reactive_periods, iterations, trajectories, steps, reached,
-    extinct, cancelled), interrupted, wall_seconds."""
+    steps_integrated, runs (the finished ones, by run: run, rate_per_period, probability,
+    excursion_rate, exits, exposure_periods, direct_returned, direct_reactive, fail_periods,
+    reactive_periods, iterations, trajectories, steps, reached, extinct, cancelled), interrupted,
+    wall_seconds."""

@@ -3,11 +3,9 @@ and a result object like run_ensemble's."""
 from __future__ import annotations
 
 from . import _core
+from ._api import DEFAULT_SCHEME, DEFAULT_STEPS
 from ._progress import progress_callback
 from ._results import Result
-
-DEFAULT_SCHEME, DEFAULT_STEPS = "ou-strang", 128
-SCORES = ("quasipotential", "distance")
 
 
 class RareEventResult(Result):

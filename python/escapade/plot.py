@@ -265,10 +265,9 @@ def splitting_arrhenius(ax, results):
     y = np.log(rate)
     ax.errorbar(inv, y, yerr=[y - np.log(low), np.log(high) - y], fmt="o", color="C0", capsize=3,
                 label="splitting (escape_rate), 95% intervals")
-    if len(results) > 1:
-        slope, intercept = np.polyfit(inv, y, 1)
-        grid = np.linspace(inv.min(), inv.max(), 50)
-        ax.plot(grid, slope * grid + intercept, "-", color="C3", label=f"fit: U = {-slope:.4g}")
+    slope, intercept = np.polyfit(inv, y, 1)
+    grid = np.linspace(inv.min(), inv.max(), 50)
+    ax.plot(grid, slope * grid + intercept, "-", color="C3", label=f"fit: U = {-slope:.4g}")
     ax.set_xlabel(r"$1/\sigma^2$")
     ax.set_ylabel("ln(escape rate per forcing period)")
     ax.set_title("Escape rate against the noise (Arrhenius)", fontsize=10)
@@ -345,8 +344,8 @@ def draw(results, ax=None):
     """The natural picture of one or several results (escapade.load's or the API's): survival curves
     with bands for escape_mc runs (several overlaid), an escape_rate run's runs and mean (several:
     the Arrhenius plot with its fitted barrier), a basin map, a frequency response with its
-    folds, escape paths, or the barriers against frequency. Several results must be of one kind
-    (escape_mc runs) to share one picture. Returns the matplotlib Figure."""
+    folds, escape paths, or the barriers against frequency. Several results share one picture when
+    all are escape_mc runs or all escape_rate runs. Returns the matplotlib Figure."""
     import matplotlib.pyplot as plt
 
     results = list(results) if isinstance(results, (list, tuple)) else [results]

@@ -32,10 +32,10 @@ namespace escapade::cli {
 
 // ---- numbers --------------------------------------------------------------------------------------
 
-// An integer written in decimal (no octal or hex prefix, no sign for a count), not empty.
 // A value quoted in a message: at most 40 characters, control characters escaped.
 inline std::string quote_value(const std::string& s) { return "'" + quote_for_message(s) + "'"; }
 
+// An integer written in decimal (no octal or hex prefix, no sign for a count), not empty.
 inline CLI::Validator decimal_integer(bool allow_sign) {
   return CLI::Validator(
       [allow_sign](std::string& s) -> std::string {
@@ -239,11 +239,10 @@ inline std::atomic<int>& caught_signal() {
 extern "C" inline void remember_signal(int s) { caught_signal() = s; }
 
 // Interrupt, termination and hang-up stop a run at its next safe point; the command then writes
-// what was done and exits 128 + the signal's number (stop_exit_code).
+// what was done and exits 128 + the signal's number (interrupted_exit_code).
 inline void catch_stop_signals() {
   for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remember_signal);
 }
-inline int stop_exit_code() { return caught_signal() ? 128 + caught_signal() : 0; }
 // The exit of a run that stopped part-way: 128 + the signal that stopped it (130 when none did).
 inline int interrupted_exit_code() { return caught_signal() ? 128 + caught_signal() : 130; }
 

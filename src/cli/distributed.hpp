@@ -137,7 +137,6 @@ class Round {
     const std::lock_guard<std::mutex> lock(mutex_);
     f();
   }
-  MPI_Win window() const { return win_; }
 
   std::uint64_t claim() { return std::uint64_t(fetch_add(0, 1)); }
   std::int64_t claim(std::int64_t n) { return fetch_add(0, n); }  // the first of n items

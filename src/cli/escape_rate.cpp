@@ -1,7 +1,7 @@
 // escape_rate: the escape rate of a noisy periodically forced oscillator from one of its two
 // periodic attractors to the other by adaptive multilevel splitting, at noise levels where direct
 // Monte Carlo (escape_mc) would need too many periods. Defaults: the Duffing model at Omega = 0.9,
-// the validated large-step scheme, start on the high-amplitude attractor, the quasipotential score.
+// the validated large-step scheme, start on the high-amplitude attractor, the distance score.
 #include "common.hpp"
 #include "escapade/core/sde/schemes.hpp"
 #include "escapade/io/atomic_file.hpp"
@@ -130,9 +130,6 @@ int run(int argc, char** argv, Session& session) {
     for (int i = 0; i < settings.ams.runs; ++i)
       if (!done[std::size_t(i)]) schedule.runs.push_back(settings.ams.first_run + std::uint32_t(i));
   }
-  const auto slot_of = [&](std::uint32_t run) {
-    return std::size_t(std::lower_bound(schedule.runs.begin(), schedule.runs.end(), run) - schedule.runs.begin());
-  };
   const auto write_checkpoint = [&](const std::vector<AmsRun>& finished) {
     AtomicFile file(checkpoint_path);
     file.stream() << rare_checkpoint_json(record, finished).dump() << "\n";
@@ -163,7 +160,10 @@ int run(int argc, char** argv, Session& session) {
       return all;
     };
     schedule.claim = [&round] { return std::int64_t(round.claim()); };
-    schedule.finished = [&](const AmsRun& r) { ledger.put(slot_of(r.run), encode(r)); };
+    schedule.finished = [&](const AmsRun& r) {  // its slot: its place among the runs to do, which are sorted
+      const auto at = std::lower_bound(schedule.runs.begin(), schedule.runs.end(), r.run);
+      ledger.put(std::size_t(at - schedule.runs.begin()), encode(r));
+    };
     {
       Progress shown;
       const cli::Watcher watcher(shown, progress && session.root());
@@ -203,7 +203,6 @@ int run(int argc, char** argv, Session& session) {
     if (finished.size() > earlier.size()) write_checkpoint(finished);  // a failing run loses only itself
     throw;
   }
-  (void)slot_of;
 #endif
   const bool complete = finished.size() == std::size_t(settings.ams.runs);
   result.ams = ams_estimate(finished, !complete);

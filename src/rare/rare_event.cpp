@@ -176,9 +176,9 @@ RareEventResult<S> rare_event_rate(const EscapeProblem<S>& problem, const RareEv
 }
 
 namespace {
-nlohmann::json mean_json(const RunMean& m, double scale = 1.0) {
-  return {{"value", number(m.value * scale)}, {"standard_error", number(m.standard_error * scale)},
-          {"lower", number(m.lower * scale)}, {"upper", number(m.upper * scale)}, {"confidence", 0.95}, {"runs", m.runs}};
+nlohmann::json mean_json(const RunMean& m) {
+  return {{"value", number(m.value)}, {"standard_error", number(m.standard_error)}, {"lower", number(m.lower)},
+          {"upper", number(m.upper)}, {"confidence", 0.95}, {"runs", m.runs}};
 }
 }  // namespace
 
