@@ -102,6 +102,7 @@ add_library(escapade STATIC
   src/continuation/record.cpp
   src/io/atomic_file.cpp
   src/io/checkpoint.cpp
+  src/io/input_file.cpp
   src/io/json.cpp
   src/io/model_json.cpp
   src/io/npy.cpp
@@ -137,7 +138,7 @@ target_link_libraries(escapade PUBLIC escapade::core OpenMP::OpenMP_CXX nlohmann
 
 # --- command line ---------------------------------------------------------------------------------
 # The layer the commands share (options, signals, the ticker), compiled once; one file per command.
-add_library(escapade_cli STATIC src/cli/options.cpp src/cli/run.cpp)
+add_library(escapade_cli STATIC src/cli/checkpoint.cpp src/cli/options.cpp src/cli/run.cpp)
 target_link_libraries(escapade_cli PUBLIC escapade::escapade CLI11::CLI11)
 foreach(command escape_mc escape_rate frequency_response sysid quasipotential basins)
   add_executable(${command} src/cli/${command}.cpp)

@@ -1,6 +1,7 @@
 // The models as Python classes: keyword construction from their parameters (checked: finite, and
 // no unknown names), attribute access, to_dict() (the "model" object of every output, its kind
-// included, so Model(**record["model"]) round-trips), equality and pickling.
+// included, so Model(**record["model"]) and Model(record["model"]) round-trip), equality and
+// pickling (on every protocol).
 #include "bind.hpp"
 
 #include "escapade/io/model_json.hpp"
@@ -34,6 +35,14 @@ void bind_model(py::module_& m, const char* name) {
   std::string doc = std::string(S::equation) + "\n\nParameters (keywords):";
   for (const Parameter<S>& p : S::parameters) doc += std::string("\n  ") + p.name + ": " + p.help;
   py::class_<S> c(m, name, doc.c_str());
+  c.def(py::init([](const py::dict& parameters) {
+          S model = model_from_json<S>(to_json_value(parameters), std::string(S::kind) + " model");
+          validate_model(model);
+          return model;
+        }),
+        py::arg("parameters"),
+        "The model from a dict of its parameters (a record's 'model', its 'kind' included; how a pickle\n"
+        "rebuilds it); the rest keep their defaults.");
   c.def(py::init([](const py::kwargs& kwargs) { return model_from_kwargs<S>(kwargs); }),
         "The model with the given parameters (keywords; the rest keep their defaults).");
   for (const Parameter<S>& p : S::parameters) {
@@ -92,12 +101,11 @@ void bind_model(py::module_& m, const char* name) {
         return py::bool_(to_json(a) == to_json(other.cast<const S&>()));
       },
       py::arg("other"));
-  c.def(py::pickle([](const S& s) { return to_python(to_json(s)); },
-                   [](const py::dict& d) {
-                     S model = model_from_json<S>(to_json_value(d), std::string(S::kind) + " model");
-                     validate_model(model);
-                     return model;
-                   }));
+  // Pickled as (the class, (its dict,)): every protocol, 0 and 1 included, rebuilds it by calling
+  // the class on the dict (pybind11's own pickle support needs protocol 2).
+  c.def("__reduce__", [](const py::object& self) {
+    return py::make_tuple(py::type::of(self), py::make_tuple(to_python(to_json(self.cast<const S&>()))));
+  });
 }
 
 }  // namespace

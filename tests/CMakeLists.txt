@@ -5,7 +5,7 @@ add_library(escapade_test_main OBJECT main.cpp)
 target_link_libraries(escapade_test_main PUBLIC Catch2::Catch2)
 
 # Fast checks of single pieces.
-add_executable(unit_tests unit/test_philox.cpp unit/test_model.cpp unit/test_atomic_file.cpp)
+add_executable(unit_tests unit/test_philox.cpp unit/test_model.cpp unit/test_atomic_file.cpp unit/test_inputs.cpp)
 target_link_libraries(unit_tests PRIVATE escapade_test_main escapade::escapade)
 # Random123's known-answer vectors, kept in the repository (tests/data/philox-kat-vectors.txt names its source).
 target_compile_definitions(unit_tests PRIVATE ESCAPADE_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
@@ -35,9 +35,10 @@ set_tests_properties(install_consumer PROPERTIES LABELS unit)
 option(ESCAPADE_SANITIZED_TESTS "Build and run the unit and parser tests under ASan and UBSan" ON)
 if(ESCAPADE_SANITIZED_TESTS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(escapade_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_executable(sanitized_tests main.cpp unit/test_philox.cpp unit/test_model.cpp unit/test_atomic_file.cpp
+  add_executable(sanitized_tests main.cpp unit/test_philox.cpp unit/test_model.cpp unit/test_atomic_file.cpp unit/test_inputs.cpp
                  fuzz/test_fuzz_parsers.cpp ${PROJECT_SOURCE_DIR}/src/sysid/sweep_data.cpp
-                 ${PROJECT_SOURCE_DIR}/src/io/atomic_file.cpp ${PROJECT_SOURCE_DIR}/src/io/json.cpp
+                 ${PROJECT_SOURCE_DIR}/src/io/atomic_file.cpp ${PROJECT_SOURCE_DIR}/src/io/checkpoint.cpp
+                 ${PROJECT_SOURCE_DIR}/src/io/input_file.cpp ${PROJECT_SOURCE_DIR}/src/io/json.cpp
                  ${PROJECT_SOURCE_DIR}/src/io/model_json.cpp
                  ${PROJECT_SOURCE_DIR}/src/io/text.cpp)
   target_compile_options(sanitized_tests PRIVATE ${escapade_sanitizers} -O1)

@@ -18,10 +18,8 @@ from ._core import (  # noqa: F401
     Helmholtz,
     __version__,
     attractors,
-    barrier_fit,
     continued_orbits,
     defaults,
-    escape_statistics,
     fit_analytic,
     fit_numerical,
     harmonic_balance_curve,
@@ -47,6 +45,7 @@ from ._api import (  # noqa: F401
 )
 from . import plot  # noqa: F401  (matplotlib is imported only when a function draws)
 from ._load import load  # noqa: F401
+from ._statistics import BarrierFitResult, barrier_fit, escape_statistics  # noqa: F401
 from ._rare import RareEventResult, rare_event_rate  # noqa: F401
 from ._results import (  # noqa: F401
     BasinsResult,

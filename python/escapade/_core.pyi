@@ -31,15 +31,20 @@ class Duffing:
     state_names: typing.ClassVar[list] = ['x', 'v']
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __getstate__(self) -> typing.Any:
-        ...
+    @typing.overload
+    def __init__(self, parameters: dict) -> None:
+        """
+        The model from a dict of its parameters (a record's 'model', its 'kind' included; how a pickle
+        rebuilds it); the rest keep their defaults.
+        """
+    @typing.overload
     def __init__(self, **kwargs) -> None:
         """
         The model with the given parameters (keywords; the rest keep their defaults).
         """
-    def __repr__(self) -> str:
+    def __reduce__(self) -> tuple[type, tuple[typing.Any]]:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __repr__(self) -> str:
         ...
     def drift(self, t: typing.SupportsFloat | typing.SupportsIndex, state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -136,15 +141,20 @@ class DuffingOU:
     state_names: typing.ClassVar[list] = ['x', 'v', 'z']
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __getstate__(self) -> typing.Any:
-        ...
+    @typing.overload
+    def __init__(self, parameters: dict) -> None:
+        """
+        The model from a dict of its parameters (a record's 'model', its 'kind' included; how a pickle
+        rebuilds it); the rest keep their defaults.
+        """
+    @typing.overload
     def __init__(self, **kwargs) -> None:
         """
         The model with the given parameters (keywords; the rest keep their defaults).
         """
-    def __repr__(self) -> str:
+    def __reduce__(self) -> tuple[type, tuple[typing.Any]]:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __repr__(self) -> str:
         ...
     def drift(self, t: typing.SupportsFloat | typing.SupportsIndex, state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -250,15 +260,20 @@ class DuffingBandpass:
     state_names: typing.ClassVar[list] = ['x', 'v', 'q', 'w']
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __getstate__(self) -> typing.Any:
-        ...
+    @typing.overload
+    def __init__(self, parameters: dict) -> None:
+        """
+        The model from a dict of its parameters (a record's 'model', its 'kind' included; how a pickle
+        rebuilds it); the rest keep their defaults.
+        """
+    @typing.overload
     def __init__(self, **kwargs) -> None:
         """
         The model with the given parameters (keywords; the rest keep their defaults).
         """
-    def __repr__(self) -> str:
+    def __reduce__(self) -> tuple[type, tuple[typing.Any]]:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __repr__(self) -> str:
         ...
     def drift(self, t: typing.SupportsFloat | typing.SupportsIndex, state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -368,15 +383,20 @@ class Helmholtz:
     state_names: typing.ClassVar[list] = ['x', 'v']
     def __eq__(self, other: typing.Any) -> typing.Any:
         ...
-    def __getstate__(self) -> typing.Any:
-        ...
+    @typing.overload
+    def __init__(self, parameters: dict) -> None:
+        """
+        The model from a dict of its parameters (a record's 'model', its 'kind' included; how a pickle
+        rebuilds it); the rest keep their defaults.
+        """
+    @typing.overload
     def __init__(self, **kwargs) -> None:
         """
         The model with the given parameters (keywords; the rest keep their defaults).
         """
-    def __repr__(self) -> str:
+    def __reduce__(self) -> tuple[type, tuple[typing.Any]]:
         ...
-    def __setstate__(self, arg0: dict) -> None:
+    def __repr__(self) -> str:
         ...
     def drift(self, t: typing.SupportsFloat | typing.SupportsIndex, state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.float64]:
         """

@@ -13,6 +13,7 @@ import json
 import math
 import os
 import pathlib
+import stat
 
 import numpy as np
 
@@ -51,21 +52,24 @@ def from_json(j):
 
 def _csv_header(path) -> tuple[str | None, dict | None]:
     """The command and settings a CSV's first comment line names (None, None for another file)."""
+    if not stat.S_ISREG(os.stat(path).st_mode):
+        raise ValueError(f"{path}: not a regular file")
     with open(path, encoding="utf-8") as f:
-        first = f.readline().rstrip("\n")
+        first = f.readline(1 << 20).rstrip("\n")
     if not first.startswith("# ") or "; settings: " not in first:
         return None, None
     tag, settings = first[2:].split("; settings: ", 1)
     try:
         return _CSV_TAGS.get(tag), json.loads(settings)
-    except json.JSONDecodeError:
+    except (json.JSONDecodeError, RecursionError):
         return None, None
 
 
 def read_table(path) -> dict:
     """A command's CSV as a dict of numpy columns ('#' comment lines skipped)."""
-    with open(path, encoding="utf-8") as f:
-        lines = [line.rstrip("\n") for line in f if not line.startswith("#") and line.strip()]
+    lines = [line for line in _read_text(pathlib.Path(path)).split("\n") if not line.startswith("#") and line.strip()]
+    if not lines:
+        raise ValueError(f"{path}: a CSV without a header line")
     header = lines[0].split(",")
     cells = list(zip(*[line.split(",") for line in lines[1:]])) if len(lines) > 1 else [()] * len(header)
     columns = {}
@@ -89,15 +93,37 @@ def _partner(path: pathlib.Path, suffix: str, match) -> pathlib.Path | None:
         try:
             if candidate.is_file() and match(candidate):
                 return candidate
-        except (OSError, ValueError, UnicodeDecodeError):
-            continue
+        except (OSError, ValueError, RecursionError, KeyError, TypeError, AttributeError):
+            continue  # a file beside it that is not its partner, whatever it holds
     return None
 
 
+# The largest file load reads: a bounded run's outputs are far smaller.
+_MAX_BYTES = 1 << 30
+
+
+def _read_text(path: pathlib.Path, limit: int = _MAX_BYTES) -> str:
+    """A regular file's text, at most `limit` bytes; ValueError for a device, FIFO or directory (which
+    could block or never end) or a larger file."""
+    st = os.stat(path)
+    if not stat.S_ISREG(st.st_mode):
+        raise ValueError(f"{path}: not a regular file")
+    if st.st_size > limit:
+        raise ValueError(f"{path}: {st.st_size} bytes, more than the {limit} an output of escapade holds")
+    with open(path, encoding="utf-8") as f:
+        return f.read(limit + 1)
+
+
+def _read_json(path: pathlib.Path, limit: int = _MAX_BYTES):
+    """A JSON file's value (ValueError when it is not JSON or nested too deep)."""
+    try:
+        return json.loads(_read_text(path, limit))
+    except RecursionError:
+        raise ValueError(f"{path}: JSON nested too deep for an output of escapade") from None
+
+
 def _json_settings(candidate):
-    if candidate.stat().st_size > 64 << 20:
-        return None
-    record = json.loads(candidate.read_text())
+    record = _read_json(candidate, 64 << 20)
     return record.get("settings") if isinstance(record, dict) else None
 
 
@@ -150,12 +176,13 @@ def _from_record(record: dict, path: pathlib.Path):
     kind = _kind_of(record)
     record = from_json(record)
     if kind == "escape_mc":
-        csv = _partner(path, ".csv", lambda c: _csv_header(c) == ("escape_mc", json.loads(path.read_text())["settings"]))
+        settings = _read_json(path)["settings"]
+        csv = _partner(path, ".csv", lambda c: _csv_header(c) == ("escape_mc", settings))
         if csv is not None:
             record["trials"] = read_table(csv)
         return EnsembleResult(record)
     if kind == "frequency_response":
-        settings = json.loads(path.read_text())["settings"]
+        settings = _read_json(path)["settings"]
         csv = _partner(path, ".csv", lambda c: _csv_header(c) == ("frequency_response", settings))
         if csv is not None:
             record["curve"] = read_table(csv)
@@ -198,17 +225,30 @@ def load(path):
     (each group an ExperimentGroupResult, escape_mc's summary keys), calibration.json ->
     CalibrationResult, a calibration grid -> CalibrationGrid. The model of any of them: escapade.model_from_dict(result), or
     Duffing(**result.settings.model) for a Duffing run (sysid, basins, quasipotential: result.model).
-    Raises ValueError for a file no command writes (and for a checkpoint, which --resume reads).
+    Raises ValueError for a file no command writes, a damaged or hostile one (not a regular file,
+    over 1 GiB, not UTF-8, JSON nested too deep, keys missing) and a checkpoint, which --resume
+    reads; OSError (FileNotFoundError, PermissionError) when the file cannot be opened.
     """
     path = pathlib.Path(os.fspath(path))
+    try:
+        return _load(path)
+    except (OSError, ValueError):
+        raise
+    except (KeyError, TypeError, IndexError, AttributeError, RecursionError) as e:
+        # A file with the outline of an output but not its content: what is wrong, not a traceback.
+        raise ValueError(f"{path}: not a readable output of escapade's commands ({type(e).__name__}: "
+                         f"{str(e)[:200]})") from None
+
+
+def _load(path: pathlib.Path):
     suffix = path.suffix.lower()
     if suffix == ".npy":
         sidecar = path.with_suffix(".json")
         if not sidecar.is_file():
             raise ValueError(f"{path}: the basins labels need their sidecar {sidecar.name} beside them")
-        return _from_record(json.loads(sidecar.read_text()), sidecar)
+        return _from_record(_read_json(sidecar), sidecar)
     if suffix in (".json", ".checkpoint"):  # a checkpoint is JSON too: refused with what reads it
-        record = json.loads(path.read_text())
+        record = _read_json(path)
         if not isinstance(record, dict):
             raise ValueError(f"{path}: not an output of escapade's commands")
         try:
@@ -223,7 +263,7 @@ def load(path):
         if kind in ("escape_mc", "frequency_response"):
             summary = _partner(path, ".json", lambda c: _json_settings(c) == settings)
             if summary is not None:
-                result = load(summary)
+                result = _load(summary)
                 result["trials" if kind == "escape_mc" else "curve"] = table
                 return result
             if kind == "frequency_response":  # the CSV alone: its settings and its points

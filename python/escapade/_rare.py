@@ -13,19 +13,29 @@ class RareEventResult(Result):
     runs, start_level, burn_in, version), 'problem', 'start_set', 'rate' {rate_per_period, value,
     standard_error, lower, upper, confidence, runs}, 'probability', 'excursion_rate', 'iterations',
     'trajectories', 'steps' (periods stepped), 'runs' (one record per independent run),
-    'interrupted', 'wall_seconds'. Rates are per forcing period."""
+    'interrupted', 'warnings' (what makes the estimate less than it seems), 'wall_seconds'. Rates
+    are per forcing period; the rate is None when a run stopped at max_iterations."""
 
     def summary(self) -> str:
         s, r = self["settings"], self["rate"]
-        return (f"sigma={s['sigma']:g}, start {s['start']}, score {s['score']}: rate {r['value']:.4g} per period "
-                f"[95% CI {r['lower']:.4g}, {r['upper']:.4g}], p {self['probability']['value']:.3g}, "
+
+        def g(v, spec):
+            return "undefined" if v is None else format(v, spec)
+        text = (f"sigma={s['sigma']:g}, start {s['start']}, score {s['score']}: rate {g(r['value'], '.4g')} per period "
+                f"[95% CI {g(r['lower'], '.4g')}, {g(r['upper'], '.4g')}], p {g(self['probability']['value'], '.3g')}, "
                 f"{r['runs']} runs, {self['wall_seconds']:.1f} s")
+        return text + "".join(f"; warning: {w}" for w in self.get("warnings", []))
 
     @property
     def relative_error(self) -> float:
-        """The rate's standard error over its value (inf when the rate is 0)."""
+        """The rate's standard error over its value (inf when the rate is 0 or has no standard
+        error, nan when it is unknown)."""
         r = self["rate"]
-        return r["standard_error"] / r["value"] if r["value"] else float("inf")
+        if r["value"] is None:
+            return float("nan")
+        if not r["value"] or r["standard_error"] is None:
+            return float("inf")
+        return r["standard_error"] / r["value"]
 
 
 _RARE = _core.defaults["rare_event"]  # the keywords' defaults: the library's

@@ -418,14 +418,32 @@ def main(argv=None):
     out = pathlib.Path(a.out) if a.out else pathlib.Path(a.files[0]).with_suffix(".png")
     if not a.out and out.resolve() == pathlib.Path(a.files[0]).resolve():
         out = out.with_name(out.stem + "_plot.png")
+    formats = (".png", ".pdf", ".svg")
+    problem = None
+    if out.suffix.lower() not in formats:
+        problem = f"--out {out}: the picture's name ends in {', '.join(formats)}"
+    elif not out.name or out.is_dir():
+        problem = f"--out {out}: a directory, not a picture's name"
+    elif not out.parent.is_dir():
+        problem = f"--out {out}: the folder {out.parent} does not exist"
+    elif any(out.resolve() == pathlib.Path(f).resolve() for f in a.files):
+        problem = f"--out {out}: it is one of the inputs"
+    if problem:
+        print(f"python -m escapade plot: {problem}", file=__import__("sys").stderr)
+        return 2
     # The picture says what it shows: the files, and each result's model, seed, scheme and version.
     from . import __version__
-    from ._json import dumps
+    from ._json import dumps, write_atomic
     described = [{k: r.get("settings", {}).get(k, r.get(k)) for k in ("model", "sigma", "seed", "scheme", "version")
                   if k in r.get("settings", {}) or k in r} for r in results]
     text = dumps(dict(files=[str(f) for f in a.files], results=described), default=str)
     key = {".png": ("Software", "Description"), ".pdf": ("Creator", "Subject"), ".svg": ("Creator", "Description")}
-    meta = dict(zip(key[out.suffix.lower()], (f"escapade {__version__}", text))) if out.suffix.lower() in key else None
-    fig.savefig(out, dpi=150, bbox_inches="tight", metadata=meta)
+    meta = dict(zip(key[out.suffix.lower()], (f"escapade {__version__}", text)))
+    try:
+        write_atomic(out, lambda tmp: fig.savefig(tmp, dpi=150, bbox_inches="tight", metadata=meta,
+                                                  format=out.suffix.lower()[1:]))
+    except OSError as e:
+        print(f"python -m escapade plot: cannot write {out}: {e.strerror or e}", file=__import__("sys").stderr)
+        return 2
     print(f"wrote {out}")
     return 0

@@ -188,7 +188,8 @@ void validate(const BasinSettings& s) {
   if (s.steps_per_period < 4) throw std::invalid_argument("steps per period must be >= 4");
   if (!(s.divergence_bound > 0.0) || !finite(s.divergence_bound))
     throw std::invalid_argument("the divergence bound must be positive and finite");
-  if (s.threads < 0 || s.threads > 4096) throw std::invalid_argument("threads must be in 0 .. 4096 (0: all)");
+  if (s.threads < 0 || s.threads > max_threads)
+    throw std::invalid_argument("threads must be in 0 .. " + std::to_string(max_threads) + " (0: all)");
 }
 
 template <class S>

@@ -29,7 +29,7 @@ namespace {
 using cli::Session;
 
 template <class S>
-int run(int argc, char** argv, Session& session) {
+int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   S model;
   BasinSettings s;
   cli::Frequency frequency;
@@ -40,7 +40,7 @@ int run(int argc, char** argv, Session& session) {
                "period-1 orbits\n(\"high\"/\"low\" by amplitude when there are two), then diverged, then undetermined; "
                "see PREFIX.json."};
   app.option_defaults()->always_capture_default();
-  cli::add_model_options(app, model);
+  cli::add_model_options(app, model, file);
   cli::add_frequency_options(app, frequency);
   cli::add_number(app, "--x-min", s.x_min, "box: smallest x");
   cli::add_number(app, "--x-max", s.x_max, "box: largest x");
@@ -53,7 +53,7 @@ int run(int argc, char** argv, Session& session) {
   cli::add_number(app, "--steps-per-period", s.steps_per_period, "fixed RK4 steps per forcing period");
   cli::add_number(app, "--divergence-bound", s.divergence_bound, "|x| at a section crossing past which a point diverged");
   cli::add_number(app, "--threads", s.threads, "OpenMP threads (0: all)");
-  app.add_option("--out-prefix", out_prefix, "writes PATH.npy (labels) and PATH.json (sidecar)");
+  app.add_option("--out-prefix", out_prefix, "writes PATH.npy (labels) and PATH.json (sidecar)")->check(cli::file_path());
   app.add_flag("!--no-progress", progress, "no progress line on stderr");
   app.set_version_flag("--version", std::string(version));
   int exit_code = 0;
@@ -129,7 +129,7 @@ int run(int argc, char** argv, Session& session) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cli::main_with_session(argc, argv, "basins", [&](auto tag, Session& session) {
-    return run<typename decltype(tag)::type>(argc, argv, session);
+  return cli::main_with_session(argc, argv, "basins", [&](auto tag, Session& session, const cli::ModelFile& file) {
+    return run<typename decltype(tag)::type>(argc, argv, session, file);
   });
 }

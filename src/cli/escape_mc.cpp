@@ -2,6 +2,7 @@
 // two coexisting periodic attractors to the other. Defaults are the paper's study (the Duffing
 // model, Omega = 0.9, sigma = 0.0045, 200 trials, 5000 periods, start on the high-amplitude
 // attractor) with the validated large-step scheme; the paper's own is --scheme euler-maruyama --dt 1e-4.
+#include "checkpoint.hpp"
 #include "model_options.hpp"
 #include "run.hpp"
 #include "escapade/core/sde/schemes.hpp"
@@ -46,7 +47,7 @@ std::string format_rate(const RateEstimate& r) {
 }
 
 template <class S>
-int run(int argc, char** argv, Session& session) {
+int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   S model;
   EnsembleSettings settings;
   const EscapeSettings escape;
@@ -61,7 +62,7 @@ int run(int argc, char** argv, Session& session) {
   CLI::App app{"escape_mc " + std::string(version) + ": Monte Carlo escape times of " + S::equation +
                "\nbetween its high- and low-amplitude periodic attractors (Philox noise; schemes: " + scheme_names() + ")."};
   app.option_defaults()->always_capture_default();
-  cli::add_model_options(app, model);
+  cli::add_model_options(app, model, file);
   cli::add_frequency_options(app, frequency);
   cli::add_number(app, "--sigma", settings.sigma, "noise intensity");
   app.add_option("--scheme", settings.scheme, "SDE scheme: " + scheme_names());
@@ -79,11 +80,11 @@ int run(int argc, char** argv, Session& session) {
   cli::add_number(app, "--capture-radius", capture_radius, "radius of the destination's capture ball (0: the largest safe one)");
   cli::add_number(app, "--divergence-bound", divergence_bound, "|x| at a section crossing past which a trial has diverged");
   cli::add_number(app, "--tail-start", tail_start, "period from which the escape rate is fitted (-1: three relaxation times)");
-  app.add_option("--csv", csv_path, "per-trial CSV output");
-  app.add_option("--json", json_path, "JSON summary output");
-  app.add_option("--checkpoint", checkpoint_path, "checkpoint file (default: the --json path + .checkpoint)");
+  app.add_option("--csv", csv_path, "per-trial CSV output")->check(cli::file_path());
+  app.add_option("--json", json_path, "JSON summary output")->check(cli::file_path());
+  app.add_option("--checkpoint", checkpoint_path, "checkpoint file (default: the --json path + .checkpoint)")->check(cli::file_path());
   cli::add_number(app, "--checkpoint-every", checkpoint_every, "seconds between checkpoints (0: none)");
-  app.add_option("--resume", resume_path, "continue the run a checkpoint holds (the same settings)");
+  app.add_option("--resume", resume_path, "continue the run a checkpoint holds (the same settings)")->check(cli::file_path());
   app.add_flag("!--no-progress", progress, "no progress line on stderr");
   app.set_version_flag("--version", std::string(version));
   int exit_code = 0;
@@ -92,18 +93,14 @@ int run(int argc, char** argv, Session& session) {
 
   cli::apply_frequency(frequency, model.Omega);
   validate(settings, model);
-  check_outputs({csv_path, json_path}, {"--csv", "--json"}, cli::model_inputs(app));
+  if (!(checkpoint_every >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
+  // Every output, the checkpoint too, checked before the set-up and the work.
+  cli::CheckpointFile checkpoint(checkpoint_path, json_path + ".checkpoint", resume_path, {csv_path, json_path},
+                                 {"--csv", "--json"}, cli::model_inputs(app));
   const EscapeProblem<S> problem = make_escape_problem(model, start, capture_radius, divergence_bound);
   if (!problem.capture_check.safe)
     std::fprintf(stderr, "escape_mc: warning: capture radius %g is not safe: a sampled point ended %.3g from the destination\n",
                  problem.detector.destination.radius, problem.capture_check.worst_distance);
-  if (checkpoint_path.empty()) checkpoint_path = json_path + ".checkpoint";
-  if (!(checkpoint_every >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
-  std::vector<std::string> inputs = cli::model_inputs(app);
-  if (!resume_path.empty()) inputs.push_back(resume_path);
-  check_outputs({csv_path, json_path}, {"--csv", "--json"}, inputs);
-  // The checkpoint may be the file resumed from (it is then replaced as the run goes on).
-  check_outputs({checkpoint_path}, {"--checkpoint"}, resume_path == checkpoint_path ? cli::model_inputs(app) : inputs);
 
   // The trials: all fresh, or where a checkpoint left them.
   nlohmann::json settings_record = run_settings(problem, settings, step_grid(settings, model), tail_start);
@@ -112,8 +109,8 @@ int run(int argc, char** argv, Session& session) {
   std::vector<TrialResult> finished;
   std::vector<TrialStart> pending;
   if (!resume_path.empty()) {
-    read_trial_checkpoint(cli::read_json_file(resume_path, "--resume"), "escape_mc", settings_record, resume_path, finished,
-                          pending);
+    read_trial_checkpoint(cli::read_json_file(resume_path, "--resume"), "escape_mc", settings_record, resume_path, S::dim,
+                          finished, pending);
   } else {
     for (std::uint32_t i = 0; i < settings.trials; ++i) pending.push_back(TrialStart{settings.first_trial + i, 0, {}});
   }
@@ -151,11 +148,8 @@ int run(int argc, char** argv, Session& session) {
         finished.push_back(r);
       }
     }
-    if (session.root() && !pending.empty() && (checkpoint_every > 0.0 || signalled)) {
-      AtomicFile file(checkpoint_path);
-      file.stream() << trial_checkpoint_json("escape_mc", settings_record, finished, pending).dump() << "\n";
-      file.commit();
-    }
+    if (session.root() && !pending.empty() && (checkpoint_every > 0.0 || signalled))
+      checkpoint.write(trial_checkpoint_json("escape_mc", settings_record, finished, pending));
     if (signalled) break;
   }
   // Every trial in its place: the finished ones, then (interrupted) the stopped ones censored where they stand.
@@ -176,7 +170,7 @@ int run(int argc, char** argv, Session& session) {
   json->stream() << summary.dump(2) << "\n";
   csv->commit();
   json->commit();
-  if (!result.cancelled && !checkpoint_path.empty()) std::remove(checkpoint_path.c_str());  // done: the outputs hold it all
+  if (!result.cancelled) checkpoint.finish();  // done: the outputs hold it all
 
   const auto& a = problem.attractors;
   const EscapeStatistics stats = run_statistics(problem, settings, result, tail_start);
@@ -196,15 +190,15 @@ int run(int argc, char** argv, Session& session) {
               format_quantile(stats.upper_quartile).c_str());
   std::printf("escape rate %s\n", format_rate(stats.rate).c_str());
   std::printf("wrote %s and %s in %.1f s\n", csv_path.c_str(), json_path.c_str(), seconds);
-  if (result.cancelled) std::printf("the checkpoint %s holds the run: --resume %s continues it\n", checkpoint_path.c_str(),
-                                    checkpoint_path.c_str());
+  if (result.cancelled) std::printf("the checkpoint %s holds the run: --resume %s continues it\n", checkpoint.path().c_str(),
+                                    checkpoint.path().c_str());
   return result.cancelled ? cli::interrupted_exit_code() : 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cli::main_with_session(argc, argv, "escape_mc", [&](auto tag, Session& session) {
-    return run<typename decltype(tag)::type>(argc, argv, session);
+  return cli::main_with_session(argc, argv, "escape_mc", [&](auto tag, Session& session, const cli::ModelFile& file) {
+    return run<typename decltype(tag)::type>(argc, argv, session, file);
   });
 }

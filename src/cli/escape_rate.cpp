@@ -2,6 +2,7 @@
 // periodic attractors to the other by adaptive multilevel splitting, at noise levels where direct
 // Monte Carlo (escape_mc) would need too many periods. Defaults: the Duffing model at Omega = 0.9,
 // the validated large-step scheme, start on the high-amplitude attractor, the distance score.
+#include "checkpoint.hpp"
 #include "model_options.hpp"
 #include "run.hpp"
 #include "escapade/core/sde/schemes.hpp"
@@ -24,7 +25,7 @@ namespace {
 using cli::Session;
 
 template <class S>
-int run(int argc, char** argv, Session& session) {
+int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   S model;
   RareEventSettings settings;
   const EscapeSettings escape;
@@ -41,7 +42,7 @@ int run(int argc, char** argv, Session& session) {
                "(Cerou-Guyader; rate = excursion rate x probability of reaching the destination first; "
                "error from independent runs)."};
   app.option_defaults()->always_capture_default();
-  cli::add_model_options(app, model);
+  cli::add_model_options(app, model, file);
   cli::add_frequency_options(app, frequency);
   cli::add_number(app, "--sigma", settings.sigma, "noise intensity");
   app.add_option("--scheme", settings.scheme, "SDE scheme: " + scheme_names());
@@ -64,25 +65,24 @@ int run(int argc, char** argv, Session& session) {
   app.add_option("--start", start, "start attractor")->transform(CLI::CheckedTransformer(starts, CLI::ignore_case));
   cli::add_number(app, "--capture-radius", capture_radius, "radius of the destination's capture ball (0: the largest safe one)");
   cli::add_number(app, "--divergence-bound", divergence_bound, "|x| at a section crossing past which a trajectory has diverged");
-  app.add_option("--json", json_path, "JSON summary output");
-  app.add_option("--checkpoint", checkpoint_path, "checkpoint file: the finished runs (default: the --json path + .checkpoint)");
+  app.add_option("--json", json_path, "JSON summary output")->check(cli::file_path());
+  app.add_option("--checkpoint", checkpoint_path, "checkpoint file: the finished runs (default: the --json path + .checkpoint)")->check(cli::file_path());
   cli::add_number(app, "--checkpoint-every", checkpoint_every, "seconds between checkpoints (0: none)");
-  app.add_option("--resume", resume_path, "continue the run a checkpoint holds (the same settings)");
+  app.add_option("--resume", resume_path, "continue the run a checkpoint holds (the same settings)")->check(cli::file_path());
   app.add_flag("!--no-progress", progress, "no progress line on stderr");
   app.set_version_flag("--version", std::string(version));
+  app.footer("Exit status: 0 done; 2 bad input (nothing written); 3 the summary is written but the rate is unknown "
+             "(runs stopped at --max-iterations); 128 + N stopped by signal N (the checkpoint holds the finished runs).");
   int exit_code = 0;
   if (!cli::parse(app, argc, argv, "escape_rate", exit_code)) return exit_code;
   if (dt->count() > 0) settings.steps_per_period = 0;
 
   cli::apply_frequency(frequency, model.Omega);
   validate(settings, model);
-  if (checkpoint_path.empty()) checkpoint_path = json_path + ".checkpoint";
   if (!(checkpoint_every >= 0.0)) throw std::invalid_argument("--checkpoint-every must be >= 0 seconds");
-  std::vector<std::string> inputs = cli::model_inputs(app);
-  if (!resume_path.empty()) inputs.push_back(resume_path);
-  check_outputs({json_path}, {"--json"}, inputs);
-  // The checkpoint may be the file resumed from (it is then replaced as the run goes on).
-  check_outputs({checkpoint_path}, {"--checkpoint"}, resume_path == checkpoint_path ? cli::model_inputs(app) : inputs);
+  // Every output, the checkpoint too, checked before the set-up and the work.
+  cli::CheckpointFile checkpoint(checkpoint_path, json_path + ".checkpoint", resume_path, {json_path}, {"--json"},
+                                 cli::model_inputs(app));
   const EscapeProblem<S> problem = make_escape_problem(model, start, capture_radius, divergence_bound);
   if (!problem.capture_check.safe)
     std::fprintf(stderr, "escape_rate: warning: capture radius %g is not safe: a sampled point ended %.3g from the destination\n",
@@ -102,9 +102,7 @@ int run(int argc, char** argv, Session& session) {
       if (!done[std::size_t(i)]) schedule.runs.push_back(settings.ams.first_run + std::uint32_t(i));
   }
   const auto write_checkpoint = [&](const std::vector<AmsRun>& finished) {
-    AtomicFile file(checkpoint_path);
-    file.stream() << rare_checkpoint_json(record, finished).dump() << "\n";
-    file.commit();
+    checkpoint.write(rare_checkpoint_json(record, finished));
   };
   std::optional<AtomicFile> json;
   if (!cli::open_outputs(session, {{&json, json_path}})) return 2;
@@ -153,35 +151,51 @@ int run(int argc, char** argv, Session& session) {
   if (const nlohmann::json d = session.distributed(runs_per_process); !d.is_null()) summary["distributed"] = d;
   json->stream() << summary.dump(2) << "\n";
   json->commit();
-  if (complete) std::remove(checkpoint_path.c_str());  // done: the summary holds it all
+  if (complete) checkpoint.finish();  // done: the summary holds it all
 
   const AmsResult& r = result.ams;
   std::printf("escape_rate %s: %s, Omega = %g, sigma = %g, %s, %lld steps/period, seed %llu, score %s\n", version, S::kind,
               model.Omega, settings.sigma, settings.scheme.c_str(), (long long)result.grid.steps_per_period,
               (unsigned long long)settings.ams.seed, settings.score.c_str());
-  std::printf("start %s; A: quadratic quasipotential < %g sigma^2 (Sigma from %s; at the saddle %.4g, U/sigma^2 about %.3g)\n",
-              to_string(start), settings.start_level, result.covariance_source.c_str(), result.saddle_quasipotential,
-              result.saddle_quasipotential / (settings.sigma * settings.sigma));
+  // The quadratic form at the saddle orbit is not the barrier (it overstates it many times over):
+  // labelled as what it is; the minimum-action barrier is the quasipotential command's.
+  std::printf("start %s; A: quadratic quasipotential < %g sigma^2 (Sigma from %s; the quadratic form reaches %.4g at the "
+              "saddle orbit, an upper bound of the barrier, not U: the quasipotential command computes U)\n",
+              to_string(start), settings.start_level, result.covariance_source.c_str(), result.saddle_quasipotential);
   std::printf("%d runs x %d replicas (kill %d): %lld iterations, %lld trajectories, %lld periods stepped%s\n", r.rate.runs,
               settings.ams.replicas, settings.ams.kill, (long long)r.iterations, (long long)r.trajectories, (long long)r.steps,
               r.cancelled ? " (interrupted: the estimates use the finished runs)" : "");
   if (!earlier.empty()) std::printf("%zu of the runs from %s\n", earlier.size(), resume_path.c_str());
   std::printf("excursion rate from A %.4g per period [95%% CI %.4g, %.4g]\n", r.excursion_rate.value, r.excursion_rate.lower,
               r.excursion_rate.upper);
-  std::printf("probability of reaching the destination first %.4g [95%% CI %.4g, %.4g]\n", r.probability.value,
-              r.probability.lower, r.probability.upper);
-  std::printf("escape rate %.4g per period [95%% CI %.4g, %.4g] (relative standard error %.2g)\n", r.rate.value, r.rate.lower,
-              r.rate.upper, r.rate.value > 0 ? r.rate.standard_error / r.rate.value : 0.0);
+  if (r.truncated > 0)
+    std::printf("probability of reaching the destination first unknown (runs truncated)\n");
+  else if (r.rate.runs < 2)
+    std::printf("probability of reaching the destination first %.4g (one run: no interval)\n", r.probability.value);
+  else
+    std::printf("probability of reaching the destination first %.4g [95%% CI %.4g, %.4g]\n", r.probability.value,
+                r.probability.lower, r.probability.upper);
+  if (r.truncated > 0) {
+    std::printf("escape rate unknown: %d of the runs stopped at --max-iterations %lld before their replicas reached the "
+                "destination\n", r.truncated, (long long)settings.ams.max_iterations);
+  } else if (r.rate.runs < 2) {
+    std::printf("escape rate %.4g per period (one run: no interval; --runs 2 or more give one)\n", r.rate.value);
+  } else {
+    std::printf("escape rate %.4g per period [95%% CI %.4g, %.4g] (relative standard error %.2g)\n", r.rate.value,
+                r.rate.lower, r.rate.upper, r.rate.value > 0 ? r.rate.standard_error / r.rate.value : 0.0);
+  }
+  for (const auto& w : summary["warnings"]) std::fprintf(stderr, "escape_rate: warning: %s\n", w.get<std::string>().c_str());
   std::printf("wrote %s in %.1f s\n", json_path.c_str(), result.seconds);
-  if (r.cancelled) std::printf("the checkpoint %s holds the finished runs: --resume %s continues\n", checkpoint_path.c_str(),
-                               checkpoint_path.c_str());
-  return r.cancelled ? cli::interrupted_exit_code() : 0;
+  if (r.cancelled) std::printf("the checkpoint %s holds the finished runs: --resume %s continues\n",
+                               checkpoint.path().c_str(), checkpoint.path().c_str());
+  if (r.cancelled) return cli::interrupted_exit_code();
+  return r.truncated > 0 ? 3 : 0;  // written, but the rate is unknown
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return cli::main_with_session(argc, argv, "escape_rate", [&](auto tag, Session& session) {
-    return run<typename decltype(tag)::type>(argc, argv, session);
+  return cli::main_with_session(argc, argv, "escape_rate", [&](auto tag, Session& session, const cli::ModelFile& file) {
+    return run<typename decltype(tag)::type>(argc, argv, session, file);
   });
 }

@@ -20,7 +20,7 @@ using namespace escapade;
 namespace {
 
 template <class S>
-int run(int argc, char** argv) {
+int run(int argc, char** argv, const cli::ModelFile& file) {
   S model;
   ContinuationSettings s;
   std::string csv_path = "frequency_response.csv", json_path = "frequency_response.json";
@@ -28,16 +28,19 @@ int run(int argc, char** argv) {
                "\ncontinued in a parameter (Omega by default) through their folds (pseudo-arclength, shooting on the "
                "phase-0 period map), with Floquet stability."};
   app.option_defaults()->always_capture_default();
-  cli::add_model_options(app, model);
+  cli::add_model_options(app, model, file);
   app.add_option("--parameter", s.parameter, "the parameter to continue in (Omega, F, beta, ...)");
   auto* lo = cli::add_number(app, "--omega-min,--lower", s.lower, "lower end of the parameter's range (the curve starts there)");
   auto* hi = cli::add_number(app, "--omega-max,--upper", s.upper, "upper end of the parameter's range");
   cli::add_number(app, "--fn", s.f_n, "natural frequency in Hz (f = Omega f_n)");
   cli::add_number(app, "--max-step", s.max_step, "largest arclength step");
   cli::add_number(app, "--steps-per-period", s.steps_per_period, "RK4 steps of the period map");
-  app.add_option("--csv", csv_path, "one row per point of the curve");
-  app.add_option("--json", json_path, "folds, period doublings and settings");
+  app.add_option("--csv", csv_path, "one row per point of the curve")->check(cli::file_path());
+  app.add_option("--json", json_path, "folds, period doublings and settings")->check(cli::file_path());
   app.set_version_flag("--version", std::string(version));
+  app.footer("Exit status: 0 the curve is complete; 2 bad input (nothing written); 3 the outputs are written but the "
+             "curve is incomplete (cut off where the response is not single-valued, or it did not leave the range), "
+             "as stderr says; 128 + N stopped by signal N.");
   int exit_code = 0;
   if (!cli::parse(app, argc, argv, "frequency_response", exit_code)) return exit_code;
   if (s.parameter != "Omega" && (lo->count() == 0 || hi->count() == 0))
@@ -100,5 +103,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   return cli::main_for_system(argc, argv, "frequency_response",
-                              [&](auto tag) { return run<typename decltype(tag)::type>(argc, argv); });
+                              [&](auto tag, const cli::ModelFile& file) { return run<typename decltype(tag)::type>(argc, argv, file); });
 }

@@ -4,6 +4,7 @@
 #include "options.hpp"
 
 #include "escapade/io/model_json.hpp"
+#include "escapade/io/text.hpp"
 #include "escapade/models/registry.hpp"
 
 #include <cstdio>
@@ -13,9 +14,10 @@
 
 namespace escapade::cli {
 
-// --system, --model FILE and one option per parameter of S; the single options override the file.
+// --system, --model FILE (its JSON from `file`, read once) and one option per parameter of S; the
+// single options override the file.
 template <class S>
-void add_model_options(CLI::App& app, S& model) {
+void add_model_options(CLI::App& app, S& model, const ModelFile& file) {
   app.add_option("--system")
       ->description("the model: " + model_kinds() + " (default duffing)")
       ->check(CLI::IsMember([] {
@@ -26,9 +28,9 @@ void add_model_options(CLI::App& app, S& model) {
   // First, so that the file's values are set before the single-parameter options override them.
   app.add_option_function<std::string>(
          "--model",
-         [&model](const std::string& path) {
+         [&model, &file](const std::string& path) {
            try {
-             model = model_from_json<S>(read_json_file(path, "--model"), path, model);
+             model = model_from_json<S>(file.read(path), quote_for_message(path, 200), model, true);
            } catch (const std::invalid_argument& e) {
              throw CLI::ValidationError("--model", e.what());
            }

@@ -1,5 +1,6 @@
 #include "options.hpp"
 
+#include "escapade/io/input_file.hpp"
 #include "escapade/io/json.hpp"
 #include "escapade/io/model_json.hpp"
 #include "escapade/io/text.hpp"
@@ -9,23 +10,27 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace escapade::cli {
 
 std::string quote_value(const std::string& s) { return "'" + quote_for_message(s) + "'"; }
 
-CLI::Validator decimal_integer(bool allow_sign) {
+CLI::Validator decimal_integer(bool allow_sign, unsigned long long max) {
   return CLI::Validator(
-      [allow_sign](std::string& s) -> std::string {
-        std::size_t i = (allow_sign && !s.empty() && (s[0] == '-' || s[0] == '+')) ? 1 : 0;
+      [allow_sign, max](std::string& s) -> std::string {
+        const std::size_t i = (allow_sign && !s.empty() && s[0] == '-') ? 1 : 0;
         if (s.size() <= i) return "needs an integer, not " + quote_value(s);
         for (std::size_t k = i; k < s.size(); ++k)
           if (s[k] < '0' || s[k] > '9')
             return std::string("needs a decimal integer") + (allow_sign ? "" : " >= 0") + ", not " + quote_value(s);
         while (s.size() > i + 1 && s[i] == '0') s.erase(i, 1);  // 010 is ten, not eight
+        const std::string bound = std::to_string(max), digits = s.substr(i);
+        // Compared as digit strings: -max - 1 has the digits of max + 1, which only a signed type allows.
+        const bool over = digits.size() > bound.size() || (digits.size() == bound.size() && digits > bound);
+        const std::string next = std::to_string(max + 1);
+        const bool lowest = i == 1 && digits == next;
+        if (over && !lowest) return "needs an integer of at most " + bound + ", not " + quote_value(s);
         return "";
       },
       "INT");
@@ -50,20 +55,43 @@ CLI::Validator finite_number() {
       "NUMBER");
 }
 
+CLI::Validator file_path() {
+  return CLI::Validator([](std::string& s) -> std::string { return s.empty() ? "needs a file path, not an empty value" : ""; },
+                        "PATH");
+}
+
 nlohmann::json read_json_file(const std::string& path, const std::string& option) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CLI::ValidationError(option, "cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
   try {
-    return parse_json(text.str(), path);  // the whole file: trailing content is an error
+    return parse_json(read_input_file(path), quote_for_message(path, 200));  // the whole file: trailing content is an error
   } catch (const std::invalid_argument& e) {
     throw CLI::ValidationError(option, e.what());
   }
 }
 
-std::string system_kind(int argc, char** argv) {
-  std::string kind, model;
+ModelFile model_file(int argc, char** argv) {
+  ModelFile file;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--model" && i + 1 < argc) file.path = argv[i + 1];
+    if (a.rfind("--model=", 0) == 0) file.path = a.substr(8);
+  }
+  if (file.path.empty()) return file;
+  try {
+    file.json = read_json_file(file.path, "--model");
+  } catch (const CLI::ValidationError& e) {
+    file.error = e.what();
+  }
+  return file;
+}
+
+nlohmann::json ModelFile::read(const std::string& path_given) const {
+  if (path_given != path) return read_json_file(path_given, "--model");
+  if (!error.empty()) throw CLI::ValidationError(error);
+  return json;
+}
+
+std::string system_kind(int argc, char** argv, const ModelFile& file) {
+  std::string kind;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* name, std::string& out) {
@@ -72,12 +100,11 @@ std::string system_kind(int argc, char** argv) {
       if (a.rfind(eq, 0) == 0) out = a.substr(eq.size());
     };
     value("--system", kind);
-    value("--model", model);
   }
   if (!kind.empty()) return kind;
-  if (!model.empty()) {
+  if (!file.path.empty() && file.error.empty()) {
     try {
-      return model_kind(read_json_file(model, "--model"));
+      return model_kind(file.json);
     } catch (const std::exception&) {
       return Duffing::kind;  // the option itself reports the problem when it is parsed
     }

@@ -46,7 +46,7 @@ McSummary read_mc_summary(const std::string& path) {
 }
 
 template <class S>
-int run(int argc, char** argv) {
+int run(int argc, char** argv, const cli::ModelFile& file) {
   S model;
   QuasipotentialSettings s;
   std::string direction = "both", method = "both", out = "quasipotential";
@@ -58,7 +58,7 @@ int run(int argc, char** argv) {
                "\nto the saddle orbit (rate ~ C exp(-U / sigma^2)), by the action plot and by direct minimisation, "
                "with the most probable escape paths."};
   app.option_defaults()->always_capture_default();
-  cli::add_model_options(app, model);
+  cli::add_model_options(app, model, file);
   cli::add_frequency_options(app, frequency);
   app.add_option("--direction", direction, "high_to_low, low_to_high or both")
       ->check(CLI::IsMember({"high_to_low", "low_to_high", "both"}));
@@ -66,8 +66,8 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"shooting", "direct", "both"}));
   cli::add_number(app, "--curve", curve, "also both barriers at this many frequencies inside the bistable range (direct, unless --method shooting)");
   app.add_option("--mc-summary", mc_summaries, "escape_mc JSON summaries at several sigma of this model: the fit of "
-                                               "log lambda against 1/sigma^2 beside the minimum-action barrier");
-  app.add_option("--out", out, "output prefix: PREFIX.json, PREFIX_path_<direction>_<method>.csv, PREFIX_curve.csv");
+                                               "log lambda against 1/sigma^2 beside the minimum-action barrier")->check(cli::file_path());
+  app.add_option("--out", out, "output prefix: PREFIX.json, PREFIX_path_<direction>_<method>.csv, PREFIX_curve.csv")->check(cli::file_path());
   cli::add_number(app, "--steps-per-period", s.action_plot.steps_per_period, "RK4 steps of the characteristics");
   cli::add_number(app, "--launch-level", s.action_plot.launch_level, "quadratic quasipotential of the launch points");
   cli::add_number(app, "--grid", s.minimum_action.steps_per_period, "direct method's finest grid points per period");
@@ -140,9 +140,11 @@ int run(int argc, char** argv) {
     summary["monte_carlo_fit"]["summaries"] = mc_summaries;
     const bool significant = fit.lower > 0.0;
     summary["monte_carlo_fit"]["significant"] = significant;
-    std::printf("Monte Carlo fit over sigma in [%g, %g]: U = %.4g (%.0f%% interval %.4g to %.4g), chi2 %.2f on %d dof\n",
-                fit.sigma_min, fit.sigma_max, fit.barrier, 100 * fit.confidence, fit.lower, fit.upper, fit.chi_square,
-                fit.dof);
+    std::printf("Monte Carlo fit over sigma in [%g, %g] (U/sigma^2 %.3g to %.3g): U = %.4g (%.0f%% interval %.4g to %.4g), "
+                "chi2 %.2f on %d dof\n",
+                fit.sigma_min, fit.sigma_max, fit.difficulty_min, fit.difficulty_max, fit.barrier, 100 * fit.confidence,
+                fit.lower, fit.upper, fit.chi_square, fit.dof);
+    if (!fit.warning.empty()) std::fprintf(stderr, "quasipotential: warning: %s\n", fit.warning.c_str());
     if (!significant)
       std::fprintf(stderr, "quasipotential: warning: the Monte Carlo fit shows no barrier: its %.0f%% interval for U "
                            "[%.4g, %.4g] is not above 0 (the rates do not fall with 1/sigma^2)\n",
@@ -175,5 +177,5 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   return cli::main_for_system(argc, argv, "quasipotential",
-                              [&](auto tag) { return run<typename decltype(tag)::type>(argc, argv); });
+                              [&](auto tag, const cli::ModelFile& file) { return run<typename decltype(tag)::type>(argc, argv, file); });
 }

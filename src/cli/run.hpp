@@ -15,12 +15,13 @@
 
 namespace escapade::cli {
 
-// run(ModelTag<S>{}) for the system the arguments name; any exception is one line and exit 2.
+// run(ModelTag<S>{}, model_file) for the system the arguments name; any exception is one line and exit 2.
 template <class Run>
 int main_for_system(int argc, char** argv, const char* name, Run&& run) {
   try {
-    const std::string kind = system_kind(argc, argv);
-    return with_model_kind<int>(kind, run);
+    const ModelFile file = model_file(argc, argv);
+    const std::string kind = system_kind(argc, argv, file);
+    return with_model_kind<int>(kind, [&](auto tag) { return run(tag, file); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: error: %s\n", name, e.what());
     return 2;

@@ -109,9 +109,9 @@ inline bool open_outputs(Session& session, const std::vector<std::pair<std::opti
 template <class Run>
 int main_with_session(int argc, char** argv, const char* name, Run&& run) {
   Session session(argc, argv);
-  const int code = main_for_system(argc, argv, name, [&](auto tag) {
+  const int code = main_for_system(argc, argv, name, [&](auto tag, const ModelFile& file) {
     try {
-      return run(tag, session);
+      return run(tag, session, file);
     } catch (...) {
       if (session.working() && !session.first_error()) return 2;
       throw;

@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   app.add_flag("--analytic-only", analytic_only, "stop after the analytic step");
   app.add_flag("--allow-unidentified", allow_unidentified,
                "go on (exit 0, with a warning) when a fit does not identify a parameter; its standard error is null");
-  app.add_option("--json", json_path, "output: both fits, the fitted model, its amplitude scale and physical form");
+  app.add_option("--json", json_path, "output: both fits, the fitted model, its amplitude scale and physical form")->check(cli::file_path());
   app.set_version_flag("--version", std::string(version));
   int exit_code = 0;
   if (!cli::parse(app, argc, argv, "sysid", exit_code)) return exit_code;

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -29,7 +30,13 @@ struct Slot {
 };
 Slot table[slots];
 
+void remove_at_exit() { remove_temporaries(); }
+
 int claim(const std::string& path) {
+  // A process that ends by exit() mid-run (a library's fatal error, not a return from main, which
+  // has destroyed every AtomicFile) leaves no temporary either.
+  static const bool registered = std::atexit(remove_at_exit) == 0;
+  (void)registered;
   if (path.size() >= path_max) return -1;
   for (int i = 0; i < slots; ++i) {
     bool expected = false;

@@ -36,7 +36,7 @@ std::string model_kind(const nlohmann::json& record) {
 }
 
 template <class S>
-S model_from_json(const nlohmann::json& record, const std::string& source, S model) {
+S model_from_json(const nlohmann::json& record, const std::string& source, S model, bool every_parameter) {
   const nlohmann::json& m = model_object(record);
   if (!m.is_object()) throw std::invalid_argument(source + ": a model is a JSON object of its parameters");
   for (auto it = m.begin(); it != m.end(); ++it) {
@@ -56,12 +56,18 @@ S model_from_json(const nlohmann::json& record, const std::string& source, S mod
       throw std::invalid_argument(source + ": the model's " + quote_for_message(it.key()) + " must be a finite number");
     model.*(p->member) = it.value().get<double>();
   }
+  std::string missing;
+  for (const Parameter<S>& q : S::parameters)
+    if (every_parameter && !m.contains(q.name)) missing += std::string(missing.empty() ? "" : ", ") + q.name;
+  if (!missing.empty())
+    throw std::invalid_argument(source + ": the model lacks " + missing + " (a model file names every parameter of " +
+                                S::kind + "; any escapade output's \"model\" does)");
   return model;
 }
 
 #define ESCAPADE_INSTANTIATE(M)                                  \
   template nlohmann::json to_json<M>(const M&);                  \
-  template M model_from_json<M>(const nlohmann::json&, const std::string&, M);
+  template M model_from_json<M>(const nlohmann::json&, const std::string&, M, bool);
 ESCAPADE_MODELS(ESCAPADE_INSTANTIATE)
 #undef ESCAPADE_INSTANTIATE
 

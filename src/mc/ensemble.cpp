@@ -18,14 +18,18 @@ void validate(const EnsembleSettings& s, const S& model) {
   validate_model(model);
   if (!std::isfinite(s.sigma) || s.sigma < 0.0) throw std::invalid_argument("sigma must be finite and >= 0");
   if (s.trials == 0) throw std::invalid_argument("trials must be at least 1");
+  if (s.trials > max_trials)
+    throw std::invalid_argument("trials must be at most " + std::to_string(max_trials) +
+                                " in one run: split a larger study with first_trial (--first-trial), each trial's noise "
+                                "being the same in any split");
   if (s.periods <= 0 || s.periods >= (std::int64_t(1) << 32))
     throw std::invalid_argument("periods must be at least 1 and below 2^32 (the noise counts periods in 32 bits)");
   if (std::uint64_t(s.first_trial) + s.trials > (std::uint64_t(1) << 32))
     throw std::invalid_argument("trial indices must fit in 32 bits");
   if (s.threads < 0 || s.threads > max_threads)
     throw std::invalid_argument("threads must be in 0 .. " + std::to_string(max_threads) + " (0: all)");
-  if (s.dt == 0.0 && (s.steps_per_period < 1 || s.steps_per_period > (std::int64_t(1) << 31)))
-    throw std::invalid_argument("steps per period must be in 1 .. 2^31");
+  if (s.dt == 0.0 && (s.steps_per_period < 1 || s.steps_per_period > max_steps_per_period))
+    throw std::invalid_argument("steps per period must be in 1 .. " + std::to_string(max_steps_per_period));
   check_scheme(s.scheme);
   const StepGrid grid = step_grid(s, model);  // throws on dt outside (0, T]
   // The scheme itself: a splitting refuses a system without the structure it needs.

@@ -5,6 +5,7 @@
 #include "escapade/mc/record.hpp"
 #include "escapade/models/registry.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -43,7 +44,7 @@ nlohmann::json to_json(const AmsRun& x) {
           {"direct_returned", x.direct_returned}, {"direct_reactive", x.direct_reactive},
           {"fail_periods", x.fail_periods}, {"reactive_periods", x.reactive_periods}, {"iterations", x.iterations},
           {"trajectories", x.trajectories}, {"steps", x.steps}, {"reached", x.reached}, {"extinct", x.extinct},
-          {"cancelled", x.cancelled}};
+          {"cancelled", x.cancelled}, {"truncated", x.truncated}};
 }
 
 AmsRun ams_run_from_json(const nlohmann::json& j) {
@@ -65,6 +66,7 @@ AmsRun ams_run_from_json(const nlohmann::json& j) {
     x.reached = j.at("reached").get<int>();
     x.extinct = j.at("extinct").get<bool>();
     x.cancelled = j.at("cancelled").get<bool>();
+    x.truncated = j.at("truncated").get<bool>();
     return x;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("a damaged run record: ") + e.what());
@@ -74,7 +76,8 @@ AmsRun ams_run_from_json(const nlohmann::json& j) {
 std::vector<double> pack(const AmsRun& r) {
   return {double(r.run), r.probability, r.excursion_rate, r.fail_periods, r.reactive_periods, r.rate, double(r.exits),
           double(r.exposure), double(r.direct_returned), double(r.direct_reactive), double(r.iterations),
-          double(r.trajectories), double(r.steps), double(r.reached), double(r.extinct), double(r.cancelled)};
+          double(r.trajectories), double(r.steps), double(r.reached), double(r.extinct), double(r.cancelled),
+          double(r.truncated)};
 }
 AmsRun unpack_run(const std::vector<double>& v) {
   if (v.size() != std::size_t(packed_run_width)) throw std::invalid_argument("a packed run of the wrong width");
@@ -95,6 +98,7 @@ AmsRun unpack_run(const std::vector<double>& v) {
   r.reached = int(v[13]);
   r.extinct = v[14] != 0.0;
   r.cancelled = v[15] != 0.0;
+  r.truncated = v[16] != 0.0;
   return r;
 }
 
@@ -103,7 +107,7 @@ nlohmann::json rare_checkpoint_json(const nlohmann::json& settings, const std::v
   for (const AmsRun& r : finished) done.push_back(to_json(r));
   nlohmann::json j = checkpoint_head("escape_rate", settings);
   j["finished"] = done;
-  return j;
+  return sealed(j);
 }
 
 std::vector<AmsRun> read_rare_checkpoint(const nlohmann::json& c, const nlohmann::json& settings,
@@ -116,8 +120,16 @@ std::vector<AmsRun> read_rare_checkpoint(const nlohmann::json& c, const nlohmann
     std::vector<bool> seen(runs, false);
     for (const auto& j : c.at("finished")) {
       AmsRun r = ams_run_from_json(j);
-      if (r.run < first || r.run >= first + runs || seen[r.run - first] || r.cancelled)
+      if (!j.at("run").is_number_integer() || j.at("run").get<std::int64_t>() < 0 || r.run < first || r.run >= first + runs || seen[r.run - first] || r.cancelled)
         throw std::invalid_argument("run " + std::to_string(r.run) + " is outside the settings' runs, twice or unfinished");
+      const int replicas = settings.at("replicas").get<int>();
+      const bool finite = std::isfinite(r.probability) && std::isfinite(r.excursion_rate) && std::isfinite(r.rate) &&
+                          std::isfinite(r.fail_periods) && std::isfinite(r.reactive_periods);
+      const bool counts = r.exits >= 0 && r.exposure >= 0 && r.direct_returned >= 0 && r.direct_reactive >= 0 &&
+                          r.iterations >= 0 && r.trajectories >= 0 && r.steps >= 0 && r.reached >= 0 && r.reached <= replicas;
+      if (!finite || !counts || r.probability < 0.0 || r.probability > 1.0 || r.excursion_rate < 0.0 || r.rate < 0.0 ||
+          r.fail_periods < 0.0 || r.reactive_periods < 0.0)
+        throw std::invalid_argument("run " + std::to_string(r.run) + " holds a value no run can have");
       seen[r.run - first] = true;
       finished.push_back(r);
     }
@@ -134,6 +146,13 @@ nlohmann::json rare_event_summary(const EscapeProblem<S>& p, const RareEventSett
   for (const AmsRun& x : r.ams.runs) runs.push_back(to_json(x));
   nlohmann::json rate = mean_json(r.ams.rate);
   rate["rate_per_period"] = rate["value"];
+  nlohmann::json warnings = nlohmann::json::array();
+  if (r.ams.truncated > 0)
+    warnings.push_back(std::to_string(r.ams.truncated) + " of the runs stopped at max_iterations (" +
+                       std::to_string(s.ams.max_iterations) + ") before their replicas reached the destination: the "
+                       "probability and the rate are unknown (null); raise --max-iterations");
+  if (r.ams.rate.runs == 1)
+    warnings.push_back("one run: no standard error or interval (null); two or more runs give them");
   return {{"settings", settings},
           {"problem", to_json(p)},
           {"start_set",
@@ -150,6 +169,7 @@ nlohmann::json rare_event_summary(const EscapeProblem<S>& p, const RareEventSett
           {"steps_integrated", r.ams.steps * r.grid.steps_per_period},
           {"runs", runs},
           {"interrupted", r.ams.cancelled},
+          {"warnings", warnings},
           {"wall_seconds", r.seconds}};
 }
 

@@ -3,6 +3,7 @@
 #include "escapade/statistics/distributions.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -51,6 +52,16 @@ BarrierFit fit_barrier(const std::vector<double>& sigma, const std::vector<doubl
   f.sigma_min = *std::min_element(sigma.begin(), sigma.end());
   f.sigma_max = *std::max_element(sigma.begin(), sigma.end());
   f.confidence = confidence;
+  f.difficulty_min = f.barrier / (f.sigma_max * f.sigma_max);
+  f.difficulty_max = f.barrier / (f.sigma_min * f.sigma_min);
+  if (!(f.difficulty_min >= min_fit_difficulty)) {
+    char b[400];
+    std::snprintf(b, sizeof b, "U/sigma^2 over the window is %.3g to %.3g: below about %g the Arrhenius law's prefactor "
+                  "still varies with sigma and biases the fitted U by several percent; fit rates at smaller sigma "
+                  "(escape_rate reaches them), or compare with the minimum-action U", f.difficulty_min, f.difficulty_max,
+                  min_fit_difficulty);
+    f.warning = b;
+  }
   return f;
 }
 

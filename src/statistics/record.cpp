@@ -46,6 +46,8 @@ nlohmann::json to_json(const BarrierFit& f) {
   return {{"barrier", f.barrier}, {"lower", f.lower}, {"upper", f.upper}, {"standard_error", f.standard_error},
           {"confidence", f.confidence}, {"log_prefactor", f.log_prefactor}, {"chi_square", f.chi_square},
           {"dof", f.dof}, {"sigma_window", {f.sigma_min, f.sigma_max}},
+          {"difficulty_window", {number(f.difficulty_min), number(f.difficulty_max)}},
+          {"warning", f.warning.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.warning)},
           {"fit", "weighted least squares of log lambda = log C - U / sigma^2, se(log lambda) = 1 / sqrt(events)"}};
 }
 

@@ -8,7 +8,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
-  const escapade::fuzz::Outcome o = data[0] % 2 ? escapade::fuzz::parse_model(bytes) : escapade::fuzz::parse_sweep(bytes);
+  const int which = data[0] % 3;
+  const escapade::fuzz::Outcome o = which == 0   ? escapade::fuzz::parse_sweep(bytes)
+                                    : which == 1 ? escapade::fuzz::parse_model(bytes)
+                                                 : escapade::fuzz::parse_checkpoint(bytes);
   if (!o.problem.empty()) {
     std::fprintf(stderr, "fuzz: %s\n", o.problem.c_str());
     std::abort();

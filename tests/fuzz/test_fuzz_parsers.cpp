@@ -111,3 +111,24 @@ TEST_CASE("Seeded random mutations of a valid sweep and model never crash or pri
   CHECK(accepted_models > 0);
   CHECK(accepted_models < 3000);
 }
+
+TEST_CASE("A damaged checkpoint is refused: no mutation that changes its content is resumed", "[fuzz]") {
+  const std::string valid = fuzz::valid_checkpoint();
+  REQUIRE(fuzz::parse_checkpoint(valid).accepted);
+  const nlohmann::json content = nlohmann::json::parse(valid);
+  std::mt19937_64 rng(20261224);
+  int refused = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const std::string m = mutate(valid, rng);
+    const fuzz::Outcome o = fuzz::parse_checkpoint(m);
+    check(o, m);
+    if (o.accepted) {
+      // Accepted only where the text still says the same (a changed number, trial or state is caught
+      // by the checksum): whitespace, or nothing at all, was touched.
+      INFO("accepted: " << quote_for_message(m, 300));
+      CHECK(nlohmann::json::parse(m) == content);
+    }
+    refused += !o.accepted;
+  }
+  CHECK(refused > 1900);
+}

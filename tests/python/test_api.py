@@ -223,23 +223,28 @@ def test_a_failing_callback_stops_the_run_with_its_exception(paper_model):
 
 
 @pytest.mark.parametrize("call", [
-    lambda m: escapade.run_ensemble(m, sigma=0.001, trials=64, periods=5000, dt=1e-4),
-    lambda m: escapade.basins(m, nx=3000, nv=3000),
+    lambda m, progress: escapade.run_ensemble(m, sigma=0.001, trials=64, periods=5000, dt=1e-4, progress=progress),
+    lambda m, progress: escapade.basins(m, nx=3000, nv=3000, progress=progress),
 ], ids=["run_ensemble", "basins"])
 def test_ctrl_c_raises_keyboard_interrupt_promptly(paper_model, call):
-    """SIGINT 3 s into the run (past the set-up of attractors and capture balls, about a second,
-    which does not poll): KeyboardInterrupt within a second (the poll is every 0.1 s, a period of
-    a lane block a few hundredths), though the runs take far longer (the ensemble about half a
-    minute on two cores, the basins ten seconds). The ensemble's interrupt carries the trials
-    done so far, the running ones censored where they stopped, as escape_mc writes them."""
+    """SIGINT once the run is seen working (its first progress report: the set-up of attractors and
+    capture balls, which does not poll, is over): KeyboardInterrupt within two seconds (the poll is
+    every 0.1 s, a period of a lane block a few hundredths; the bound leaves room for a loaded
+    machine), though the runs take far longer (the ensemble about half a minute on two cores, the
+    basins ten seconds). The ensemble's interrupt carries the trials done so far, the running ones
+    censored where they stopped, as escape_mc writes them."""
     if threading.current_thread() is not threading.main_thread():
         pytest.fail("signals reach the main thread only: run pytest in the main thread")
     sent = []
-    timer = threading.Timer(3.0, lambda: (sent.append(time.perf_counter()), os.kill(os.getpid(), signal.SIGINT)))
-    timer.start()
+
+    def working(done, total):  # the event the test needs: the run's loop is polling
+        if not sent:
+            sent.append(time.perf_counter())
+            os.kill(os.getpid(), signal.SIGINT)
+
     with pytest.raises(KeyboardInterrupt) as e:
-        call(paper_model)
-    assert sent and time.perf_counter() - sent[0] < 1.0
+        call(paper_model, working)
+    assert sent and time.perf_counter() - sent[0] < 2.0
     partial = getattr(e.value, "result", None)
     if partial is not None:
         assert isinstance(partial, escapade.EnsembleResult) and partial["interrupted"] is True

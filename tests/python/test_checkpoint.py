@@ -37,6 +37,22 @@ def temporaries(d):
     return [p.name for p in d.iterdir() if ".tmp-" in p.name]
 
 
+def mid_run(p, d, timeout=600):
+    """Waits for the event a stop test needs: a checkpoint (written every few hundredths of a second)
+    holding finished trials and trials still to run, however loaded the machine."""
+    deadline = time.monotonic() + timeout
+    checkpoint = d / "s.json.checkpoint"
+    while p.poll() is None and time.monotonic() < deadline:
+        try:
+            c = json.loads(checkpoint.read_text())
+            if c["finished"] and c["pending"]:
+                return
+        except (OSError, ValueError, KeyError):
+            pass  # not written yet (a checkpoint is written whole: a read sees the old or the new)
+        time.sleep(0.01)
+    pytest.fail("the run ended, or ran past the timeout, before a checkpoint held finished and pending trials")
+
+
 def resume(escape_mc, d, extra=()):
     return subprocess.run([escape_mc, *ARGS, f"--csv={d / 't.csv'}", f"--json={d / 's.json'}",
                            f"--resume={d / 's.json.checkpoint'}", *extra],
@@ -91,8 +107,8 @@ def test_killed_during_a_checkpoint_write(escape_mc, reference, tmp_path):
 
 def test_sigterm_checkpoints_marks_interrupted_and_exits_143(escape_mc, reference, tmp_path):
     want, _, seconds = reference
-    p = start(escape_mc, tmp_path)
-    time.sleep(0.4 * seconds)
+    p = start(escape_mc, tmp_path, f"--checkpoint-every={max(0.02, seconds / 40)}")
+    mid_run(p, tmp_path)
     p.send_signal(signal.SIGTERM)
     out, err = p.communicate(timeout=60)
     assert p.returncode == 143, err
@@ -106,8 +122,8 @@ def test_sigterm_checkpoints_marks_interrupted_and_exits_143(escape_mc, referenc
 
 def test_a_checkpoint_of_other_settings_or_version_is_refused(escape_mc, reference, tmp_path):
     _, _, seconds = reference
-    p = start(escape_mc, tmp_path)
-    time.sleep(0.3 * seconds)
+    p = start(escape_mc, tmp_path, f"--checkpoint-every={max(0.02, seconds / 40)}")
+    mid_run(p, tmp_path)
     p.send_signal(signal.SIGINT)
     p.communicate(timeout=60)
     checkpoint = tmp_path / "s.json.checkpoint"

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import escapade
+from conftest import wait_until_working
 
 SMALL = ["--sigma", "0.018", "--trials", "20", "--periods", "60", "--dt", "1e-3", "--seed", "4", "--no-progress"]
 
@@ -79,7 +80,7 @@ def test_interrupt_writes_what_was_done(escape_mc, tmp_path):
     p = subprocess.Popen([escape_mc, f"--csv={tmp_path / 'trials.csv'}", f"--json={tmp_path / 'summary.json'}",
                           "--sigma", "0.001", "--trials", "16", "--periods", "100000000", "--no-progress"],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(3.0)
+    wait_until_working(p, tmp_path)  # the trials run (a stopped trial has run at least a period)
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=60)
     assert p.returncode == 130, err

@@ -15,7 +15,7 @@ import pytest
 
 import escapade
 
-from conftest import built
+from conftest import built, wait_until_working
 
 COMMANDS = ["escape_mc", "frequency_response", "basins", "quasipotential"]
 
@@ -40,7 +40,7 @@ def one_error_line(r, *words):
     ("--fn", "nan", ["--fn", "finite"]),
     ("--seed", "-1", ["--seed", "decimal integer"]),
     ("--trials", "1e3", ["--trials", "decimal integer"]),
-    ("--threads", "100000", ["threads", "4096"]),
+    ("--threads", "100000", ["threads", "256"]),
     ("--Omega", "1e400", ["--Omega", "finite"]),
 ])
 def test_bad_values_get_one_line_naming_the_option(tmp_path, option, value, words):
@@ -123,8 +123,7 @@ def slow_args(command):
 def test_a_caught_signal_leaves_no_temporary_and_ends_with_128_plus_it(tmp_path, command, sig):
     p = subprocess.Popen([built(command), *slow_args(command)], cwd=tmp_path, stdout=subprocess.DEVNULL,
                          stderr=subprocess.PIPE, text=True)
-    time.sleep(1.5)
-    assert p.poll() is None, f"{command} ended before the signal: {p.stderr.read()}"
+    wait_until_working(p, tmp_path)  # its outputs open: the signal meets the work, not the set-up
     p.send_signal(sig)
     _, err = p.communicate(timeout=60)
     # 128 + the signal by exit (escape_mc, after writing what was done) or by the signal itself

@@ -30,6 +30,20 @@ def mpirun(n, *args, command=MPI_BUILD, **kw):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
 
 
+def mid_run(p, checkpoint, holds, timeout=600):
+    """Waits for the event a stop test needs: the checkpoint (written whole, every fraction of a
+    second) shows the run part-way, however loaded the machine."""
+    deadline = time.monotonic() + timeout
+    while p.poll() is None and time.monotonic() < deadline:
+        try:
+            if holds(json.loads(checkpoint.read_text())):
+                return
+        except (OSError, ValueError, KeyError):
+            pass
+        time.sleep(0.01)
+    pytest.fail("the run ended, or ran past the timeout, before its checkpoint showed it part-way")
+
+
 def rows(path):
     return [line for line in path.read_text().splitlines() if line and not line.startswith("#")]
 
@@ -64,8 +78,9 @@ def test_stopped_with_two_and_resumed_with_three(serial, tmp_path):
     t0 = time.perf_counter()
     assert p.wait(timeout=600) == 0
     seconds = time.perf_counter() - t0
-    p = mpirun(2, *slow, f"--csv={tmp_path / 't.csv'}", f"--json={tmp_path / 's.json'}")
-    time.sleep(0.5 * seconds)
+    p = mpirun(2, *slow, f"--csv={tmp_path / 't.csv'}", f"--json={tmp_path / 's.json'}",
+               f"--checkpoint-every={max(0.05, seconds / 40)}")
+    mid_run(p, tmp_path / "s.json.checkpoint", lambda c: c["finished"] and c["pending"])
     p.send_signal(signal.SIGINT)  # mpirun passes it on to every process
     p.communicate(timeout=120)
     assert (tmp_path / "s.json.checkpoint").exists()
@@ -151,7 +166,7 @@ def test_splitting_stopped_with_two_and_resumed_with_three(tmp_path):
                    stdout=subprocess.DEVNULL)
     seconds = time.perf_counter() - t0
     p = mpirun(2, *args, f"--json={tmp_path / 's.json'}", "--checkpoint-every=0.1", command=RATE_MPI)
-    time.sleep(0.4 * seconds)
+    mid_run(p, tmp_path / "s.json.checkpoint", lambda c: 0 < len(c["finished"]) < 400)
     p.send_signal(signal.SIGINT)
     p.communicate(timeout=120)
     checkpoint = tmp_path / "s.json.checkpoint"

@@ -7,7 +7,7 @@ import subprocess
 import pytest
 
 import escapade
-from conftest import built
+from conftest import built, wait_until_working
 
 QUICK = dict(replicas=40, kill=2, runs=6, seed=3)
 
@@ -95,12 +95,11 @@ def test_bad_arguments_raise_value_error(paper_model):
 
 def test_interrupt_writes_the_finished_runs(escape_rate, tmp_path):
     import signal
-    import time
 
     out = tmp_path / "rate.json"
     p = subprocess.Popen([escape_rate, "--sigma", "0.0015", "--runs", "400", "--threads", "1", "--no-progress",
                           f"--json={out}"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(4.0)
+    wait_until_working(p, tmp_path)  # the summary opens once the set-up is done and the runs start
     p.send_signal(signal.SIGINT)
     _, err = p.communicate(timeout=120)
     assert p.returncode == 130, err

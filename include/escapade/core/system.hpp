@@ -32,14 +32,20 @@
 // | s.with_lanes(f) (optional)        | the lane fast path: calls f with the system the lockstep lanes step,|
 // |                                   | a copy of s whose rates are fixed for its parameters (no branch in  |
 // |                                   | the vectorised loop); without it the lanes step s itself            |
+// | s.validate() (optional)           | throws std::invalid_argument on finite parameters the model has no  |
+// |                                   | meaning for (a filter's time constant <= 0, a well that is absent)  |
 //
 // The core derives the rest: period(s), drift(s, t, X), the parameter accessors. `rates` is the
 // one place a model writes its force law: the Monte Carlo lanes, RK4, the Jacobian checks and the
 // quasipotential all evaluate it. check_system<S>() states each requirement as a static_assert.
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -148,6 +154,11 @@ struct has_guesses<S, void_t<decltype(std::declval<const S&>().orbit_guesses())>
     : std::is_same<decltype(std::declval<const S&>().orbit_guesses()), std::vector<typename S::State>> {};
 
 template <class S, class = void>
+struct has_validate : std::false_type {};
+template <class S>
+struct has_validate<S, void_t<decltype(std::declval<const S&>().validate())>> : std::true_type {};
+
+template <class S, class = void>
 struct has_range : std::false_type {};
 template <class S>
 struct has_range<S, void_t<decltype(std::declval<const S&>().response_range())>>
@@ -232,13 +243,38 @@ void set_parameter(S& s, const std::string& name, double value) {
   s.*(parameter_named<S>(name).member) = value;
 }
 
-// Every parameter finite, Omega positive: std::invalid_argument naming the first that is not.
+// The fastest rate of the system's linear modes at rest: max |eigenvalue| of df/dX at X = 0, t = 0.
+template <class S>
+double fastest_linear_rate(const S& s) {
+  const auto lambda = Eigen::EigenSolver<Eigen::Matrix<double, S::dim, S::dim>>(s.jacobian(0.0, S::State::Zero()), false)
+                          .eigenvalues();
+  double fastest = 0.0;
+  for (int i = 0; i < S::dim; ++i) fastest = std::max(fastest, std::abs(lambda[i]));
+  return fastest;
+}
+
+// The most RK4 steps a period the noise-free set-up (orbits, basins, continuation) may need: its
+// searches are bounded by work, so a model stiffer than this is refused, not integrated for hours.
+inline constexpr double max_rk4_steps_per_period = double(1 << 20);
+
+// Every parameter finite, Omega positive, the model's own checks (s.validate()), and linear modes at
+// rest slow enough for the set-up's RK4 at most max_rk4_steps_per_period steps a forcing period:
+// std::invalid_argument naming the first problem.
 template <class S>
 void validate_model(const S& s) {
   for (const Parameter<S>& p : S::parameters)
     if (!std::isfinite(s.*p.member))
       throw std::invalid_argument(std::string(S::kind) + " parameter " + p.name + " must be a finite number");
   if (!(s.Omega > 0.0)) throw std::invalid_argument("Omega must be positive (the forcing frequency)");
+  if constexpr (detail::has_validate<S>::value) s.validate();
+  const double T = 2.0 * 3.14159265358979323846 / s.Omega, fastest = fastest_linear_rate(s);
+  const double steps = T * fastest / 2.5;  // RK4 stable for |h lambda| <= 2.5
+  if (!std::isfinite(fastest) || !(steps <= max_rk4_steps_per_period)) {
+    char b[200];
+    std::snprintf(b, sizeof b, "its fastest linear mode (rate %.3g) against the forcing period (%.3g) needs %.3g RK4 steps "
+                  "a period, more than 2^20: check the parameters' scale", fastest, T, steps);
+    throw std::invalid_argument(std::string(S::kind) + " is too stiff for the orbit search: " + b);
+  }
 }
 
 // Whether any displacement has run past `bound` or any component is not finite.

@@ -11,6 +11,11 @@ namespace escapade {
 
 using WorkSource = std::function<std::int64_t(std::int64_t n)>;
 
+// The most OpenMP threads a run takes over its items: more than the machine's cores only
+// oversubscribe it, and thousands of stacks can exhaust a memory limit part-way (results do not
+// depend on the count).
+inline constexpr int max_threads = 256;
+
 // The first of the next n items: from `source` when given, else from `local`.
 inline std::int64_t claim(const WorkSource& source, std::atomic<std::int64_t>& local, std::int64_t n = 1) {
   return source ? source(n) : local.fetch_add(n, std::memory_order_relaxed);

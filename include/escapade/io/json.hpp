@@ -26,8 +26,12 @@ nlohmann::json matrix_json(const M& m) {
   return j;
 }
 
-// The whole text as one JSON value (trailing content is an error); std::invalid_argument
-// "source is not JSON: why", on one line, otherwise.
+// The deepest nesting of arrays and objects a parsed text may have (every record is far shallower).
+inline constexpr int max_json_depth = 64;
+
+// The whole text as one JSON value (trailing content, a NUL byte, a key twice in one object or a
+// nesting deeper than max_json_depth is an error); std::invalid_argument "source is not JSON:
+// why", on one line, otherwise.
 nlohmann::json parse_json(const std::string& text, const std::string& source);
 
 }  // namespace escapade

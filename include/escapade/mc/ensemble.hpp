@@ -36,12 +36,13 @@ struct EnsembleRun {
   bool cancelled = false;
 };
 
-// The most OpenMP threads a run takes: more than the machine's cores only oversubscribe it.
-inline constexpr int max_threads = 4096;
+// The most trials one run holds (a few hundred bytes each, in memory and in the checkpoint): a larger
+// study is split with --first-trial, trial i's noise being the same in any split.
+inline constexpr std::uint32_t max_trials = std::uint32_t(1) << 22;
 
 // Throws std::invalid_argument on settings no run could use (sigma negative or not finite, no
-// trials, no periods, dt not in (0, T], an unknown scheme or one the model cannot take, threads
-// outside 0 .. max_threads).
+// trials or more than max_trials, no periods, dt not in (0, T] or finer than max_steps_per_period,
+// an unknown scheme or one the model cannot take, threads outside 0 .. max_threads).
 template <class S>
 void validate(const EnsembleSettings& settings, const S& model);
 

@@ -15,6 +15,7 @@
 #include "escapade/models/duffing.hpp"
 
 #include <array>
+#include <stdexcept>
 #include <cmath>
 #include <vector>
 
@@ -33,6 +34,10 @@ struct DuffingOU : DuffingFamily<DuffingOU> {
   static constexpr auto parameters = join(
       duffing_parameters<DuffingOU>(),
       std::array<Parameter<DuffingOU>, 1>{{{"tau_c", &DuffingOU::tau_c, "correlation time of the OU noise force", false}}});
+
+  void validate() const {
+    if (!(tau_c > 0.0)) throw std::invalid_argument("duffing_ou's tau_c must be positive (a correlation time)");
+  }
 
   template <bool Cubic, class Y, class DY>
   void rates_of(const double* forcing_value, const Y& y, DY& dy) const {
@@ -77,6 +82,12 @@ struct DuffingBandpass : DuffingFamily<DuffingBandpass> {
                {"omega_c", &DuffingBandpass::omega_c, "centre frequency of the band-pass noise", false},
                {"bandwidth", &DuffingBandpass::bandwidth, "bandwidth b of the band-pass noise", false},
            }});
+
+  void validate() const {
+    if (!(omega_c > 0.0)) throw std::invalid_argument("duffing_bandpass's omega_c must be positive (the filter's centre)");
+    if (!(bandwidth > 0.0))
+      throw std::invalid_argument("duffing_bandpass's bandwidth must be positive (at 0 the filter never forgets its start)");
+  }
 
   template <bool Cubic, class Y, class DY>
   void rates_of(const double* forcing_value, const Y& y, DY& dy) const {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -31,6 +32,12 @@ struct Helmholtz {
       {"F", &Helmholtz::F, "forcing amplitude"},
       {"Omega", &Helmholtz::Omega, "forcing frequency"},
   }};
+
+  void validate() const {
+    if (!(alpha > 0.0))
+      throw std::invalid_argument("helmholtz's alpha must be positive: the well the orbits are sought in is at x = 0 "
+                                  "(alpha < 0 is the same escape with the well at x = -alpha/kappa: shift x)");
+  }
 
   void forcing(double theta, double* out) const { out[0] = F * std::cos(theta); }
   template <class Y, class DY>

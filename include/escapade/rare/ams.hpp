@@ -104,6 +104,7 @@ struct AmsRun {
   int reached = 0;                // replicas in B at the end
   bool extinct = false;
   bool cancelled = false;
+  bool truncated = false;         // stopped at max_iterations before every replica reached B: p unknown
 };
 
 // A mean over independent runs with its standard error and the 95% interval mean +- t se
@@ -134,6 +135,7 @@ struct AmsResult {
   RunMean probability, excursion_rate, rate;
   std::int64_t iterations = 0, trajectories = 0, steps = 0;
   bool cancelled = false;
+  int truncated = 0;  // runs stopped at max_iterations: the rate is then not known (NaN, null in JSON)
 };
 
 inline void validate(const AmsSettings& s) {
@@ -144,7 +146,8 @@ inline void validate(const AmsSettings& s) {
     throw std::invalid_argument("run indices must fit in 32 bits");
   if (s.burn_in < 0) throw std::invalid_argument("burn-in must be >= 0 steps");
   if (s.max_iterations < 1 || s.max_steps < 1) throw std::invalid_argument("max iterations and max steps must be >= 1");
-  if (s.threads < 0 || s.threads > 4096) throw std::invalid_argument("threads must be in 0 .. 4096 (0: all)");
+  if (s.threads < 0 || s.threads > max_threads)
+    throw std::invalid_argument("threads must be in 0 .. " + std::to_string(max_threads) + " (0: all)");
 }
 
 namespace detail {
@@ -291,7 +294,7 @@ struct AmsSplit {
   std::vector<double> reactive_lengths;  // each one's length, steps from its start point to B
   std::int64_t iterations = 0, trajectories = 0, steps = 0;
   int reached = 0;
-  bool extinct = false, cancelled = false;
+  bool extinct = false, cancelled = false, truncated = false;
 };
 
 template <class C>
@@ -322,7 +325,11 @@ AmsSplit ams_splitting(const C& c, const std::vector<typename C::State>& starts,
     for (int i = 0; i < n; ++i) sorted[std::size_t(i)] = ex[std::size_t(i)].score;
     std::nth_element(sorted.begin(), sorted.begin() + (s.kill - 1), sorted.end());
     const double level = sorted[std::size_t(s.kill - 1)];
-    if (level == inf || j > s.max_iterations) break;
+    if (level == inf) break;
+    if (j > s.max_iterations) {
+      out.truncated = true;
+      break;
+    }
     killed.clear();
     survivors.clear();
     for (int i = 0; i < n; ++i) (ex[std::size_t(i)].score <= level ? killed : survivors).push_back(i);
@@ -405,6 +412,7 @@ AmsRun ams_run(const C& c, const AmsSettings& s, std::uint32_t run, const Progre
   out.reached = split.reached;
   out.extinct = split.extinct;
   out.cancelled = split.cancelled;
+  out.truncated = split.truncated;
   if (out.probability > 0.0) out.rate = quasi_stationary_rate(out.excursion_rate * out.probability, split.reactive_lengths);
   return out;
 }
@@ -436,6 +444,12 @@ inline AmsResult ams_estimate(std::vector<AmsRun> runs, bool cancelled) {
   r.probability = run_mean(p);
   r.excursion_rate = run_mean(nu);
   r.rate = run_mean(rate);
+  for (const AmsRun& run : r.runs) r.truncated += run.truncated;
+  if (r.truncated > 0) {  // a truncated run's p_hat is not an estimate of p (it reads 0 or too low)
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    r.probability.value = r.probability.standard_error = r.probability.lower = r.probability.upper = nan;
+    r.rate.value = r.rate.standard_error = r.rate.lower = r.rate.upper = nan;
+  }
   return r;
 }
 

@@ -18,7 +18,7 @@ nlohmann::json rare_event_settings(const EscapeProblem<S>& problem, const RareEv
 nlohmann::json to_json(const AmsRun& run);
 AmsRun ams_run_from_json(const nlohmann::json& j);
 // One run as a fixed-width record of doubles, for the MPI processes' ledger (counts are exact below 2^53).
-constexpr int packed_run_width = 16;
+constexpr int packed_run_width = 17;
 std::vector<double> pack(const AmsRun& run);
 AmsRun unpack_run(const std::vector<double>& record);
 

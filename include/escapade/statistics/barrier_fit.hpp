@@ -2,6 +2,7 @@
 // The barrier U and prefactor C from escape rates across noise levels: log lambda = log C - U / sigma^2.
 #include "escapade/statistics/rate.hpp"
 
+#include <string>
 #include <vector>
 
 namespace escapade {
@@ -18,7 +19,14 @@ struct BarrierFit {
   int dof = 0;
   double sigma_min = 0.0, sigma_max = 0.0;         // the window the fit saw
   double confidence = 0.95;
+  // U / sigma^2 over the window, from the fitted U: below about 3 the prefactor's own dependence on
+  // sigma biases the slope (several percent), and `warning` says so ("" when the window is fine).
+  double difficulty_min = 0.0, difficulty_max = 0.0;
+  std::string warning;
 };
+
+// The smallest U / sigma^2 at which a fit of log lambda against 1/sigma^2 is taken at its word.
+inline constexpr double min_fit_difficulty = 3.0;
 
 // Throws std::invalid_argument unless there are at least two distinct sigma > 0, every rate > 0
 // and every se > 0, all of one length.

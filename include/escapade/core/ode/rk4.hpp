@@ -37,12 +37,10 @@ Y rk4_steps(Rate&& rate, double t0, Y y, double h, long steps) {
 // noise filter (a band-pass of wide band) would otherwise blow the flow up.
 template <class S>
 int stable_rk4_steps(const S& s, int steps) {
-  const Eigen::Matrix<std::complex<double>, S::dim, 1> lambda =
-      Eigen::EigenSolver<Eigen::Matrix<double, S::dim, S::dim>>(s.jacobian(0.0, S::State::Zero()), false).eigenvalues();
-  double fastest = 0.0;
-  for (int i = 0; i < S::dim; ++i) fastest = std::max(fastest, std::abs(lambda[i]));
-  const double needed = std::ceil(period(s) * fastest / 2.5);
-  return needed < double(steps) || !std::isfinite(needed) ? steps : int(std::min(needed, 1e7));
+  const double needed = std::ceil(period(s) * fastest_linear_rate(s) / 2.5);
+  if (!std::isfinite(needed) || needed > max_rk4_steps_per_period)
+    throw std::invalid_argument("the model is too stiff for RK4 at 2^20 steps a period (validate_model says why)");
+  return needed < double(steps) ? steps : int(needed);
 }
 
 // The noise-free flow of a system over `periods` forcing periods from t0 (steps_per_period raised

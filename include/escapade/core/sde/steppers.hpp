@@ -27,6 +27,9 @@
 
 namespace escapade {
 
+// The finest grid a run takes: 2^20 steps a forcing period (the paper's dt = 1e-4 is 69 813).
+inline constexpr std::int64_t max_steps_per_period = std::int64_t(1) << 20;
+
 struct StepGrid {
   std::int64_t steps_per_period = 0;
   double dt = 0.0;  // the step actually used, dt_eff
@@ -34,6 +37,9 @@ struct StepGrid {
   static StepGrid for_period(double T, double dt_requested) {
     if (!(dt_requested > 0.0) || !(dt_requested <= T))
       throw std::invalid_argument("dt must be positive and no larger than the forcing period");
+    if (!(T / dt_requested <= double(max_steps_per_period)))
+      throw std::invalid_argument("dt must be at least the forcing period / 2^20 (" + std::to_string(T / double(max_steps_per_period)) +
+                                  "): at most 2^20 steps a period");
     StepGrid grid;
     grid.steps_per_period = std::max<std::int64_t>(1, std::llround(T / dt_requested));
     grid.dt = T / double(grid.steps_per_period);
