@@ -115,11 +115,13 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
     for (std::uint32_t i = 0; i < settings.trials; ++i) pending.push_back(TrialStart{settings.first_trial + i, 0, {}});
   }
   std::optional<AtomicFile> csv, json;
+  // From here a signal stops the run at its next safe point (the outputs, once open, are what a
+  // signal test waits for: caught before they are opened, it never meets the default action).
+  cli::catch_stop_signals();
   if (!cli::open_outputs(session, {{&csv, csv_path}, {&json, json_path}})) return 2;
   std::vector<std::int64_t> items_per_rank(std::size_t(session.size()), 0);
   session.announce("escape_mc", "the trials");
 
-  cli::catch_stop_signals();
   const auto t0 = std::chrono::steady_clock::now();
   EnsembleRun result;
   result.grid = step_grid(settings, model);

@@ -105,10 +105,12 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
     checkpoint.write(rare_checkpoint_json(record, finished));
   };
   std::optional<AtomicFile> json;
+  // From here a signal stops the run at its next safe point (the outputs, once open, are what a
+  // signal test waits for: caught before they are opened, it never meets the default action).
+  cli::catch_stop_signals();
   if (!cli::open_outputs(session, {{&json, json_path}})) return 2;
   session.announce("escape_rate", "the " + std::to_string(schedule.runs.size()) + " runs");
 
-  cli::catch_stop_signals();
   Progress p;
   RareEventResult<S> result;
   std::vector<AmsRun> finished = earlier;

@@ -57,8 +57,9 @@ S model_from_json(const nlohmann::json& record, const std::string& source, S mod
     model.*(p->member) = it.value().get<double>();
   }
   std::string missing;
-  for (const Parameter<S>& q : S::parameters)
-    if (every_parameter && !m.contains(q.name)) missing += std::string(missing.empty() ? "" : ", ") + q.name;
+  for (const Parameter<S>& q : S::parameters)  // Omega is the run's (--Omega), and a sysid fit holds none
+    if (every_parameter && std::string(q.name) != "Omega" && !m.contains(q.name))
+      missing += std::string(missing.empty() ? "" : ", ") + q.name;
   if (!missing.empty())
     throw std::invalid_argument(source + ": the model lacks " + missing + " (a model file names every parameter of " +
                                 S::kind + "; any escapade output's \"model\" does)");

@@ -39,18 +39,19 @@ def temporaries(d):
 
 def mid_run(p, d, timeout=600):
     """Waits for the event a stop test needs: a checkpoint (written every few hundredths of a second)
-    holding finished trials and trials still to run, however loaded the machine."""
+    holding trials still to run, however loaded the machine (most trials end together, censored at
+    the horizon, so one finished early is not to be waited for)."""
     deadline = time.monotonic() + timeout
     checkpoint = d / "s.json.checkpoint"
     while p.poll() is None and time.monotonic() < deadline:
         try:
             c = json.loads(checkpoint.read_text())
-            if c["finished"] and c["pending"]:
+            if c["pending"]:
                 return
         except (OSError, ValueError, KeyError):
             pass  # not written yet (a checkpoint is written whole: a read sees the old or the new)
         time.sleep(0.01)
-    pytest.fail("the run ended, or ran past the timeout, before a checkpoint held finished and pending trials")
+    pytest.fail("the run ended, or ran past the timeout, before a checkpoint held trials still to run")
 
 
 def resume(escape_mc, d, extra=()):

@@ -80,7 +80,7 @@ def test_stopped_with_two_and_resumed_with_three(serial, tmp_path):
     seconds = time.perf_counter() - t0
     p = mpirun(2, *slow, f"--csv={tmp_path / 't.csv'}", f"--json={tmp_path / 's.json'}",
                f"--checkpoint-every={max(0.05, seconds / 40)}")
-    mid_run(p, tmp_path / "s.json.checkpoint", lambda c: c["finished"] and c["pending"])
+    mid_run(p, tmp_path / "s.json.checkpoint", lambda c: c["pending"])  # trials end together, at the horizon
     p.send_signal(signal.SIGINT)  # mpirun passes it on to every process
     p.communicate(timeout=120)
     assert (tmp_path / "s.json.checkpoint").exists()
