@@ -62,6 +62,20 @@ void bind_for(py::module_& m) {
       "{section_point, monodromy, stability, floquet_type, floquet_multipliers (dim x 2: real, imaginary),\n"
       "first_harmonic_amplitude, max_abs_x, residual}.");
   m.def(
+      "landscape",
+      [](const S& model, int steps_per_period) {
+        ShootingOptions opt;
+        opt.steps_per_period = steps_per_period;
+        validate_model(model);
+        return to_python(to_json(watched([&] { return compute_landscape(model, opt); })));
+      },
+      py::arg("model"), py::kw_only(), py::arg("steps_per_period") = sh.steps_per_period,
+      "The model's landscape at model.Omega: every period-1 orbit shooting finds, stable or not, each as\n"
+      "periodic_orbits gives it with its 'name' (the paper's high, low and saddle; an array's HL: beam 1 high,\n"
+      "beam 2 low), 'unstable_dimension', 'index' (sign det(I - M)) and 'amplitudes' per displacement;\n"
+      "'stable' (their names), 'index_sum' and 'complete' (the indices sum to 1 when no orbit is missing)\n"
+      "with 'completeness', the check in words.");
+  m.def(
       "shoot",
       [](const S& model, const std::vector<double>& guess, int steps_per_period) -> py::object {
         if (int(guess.size()) != S::dim)

@@ -24,6 +24,7 @@ from ._core import (  # noqa: F401
     fit_numerical,
     harmonic_balance_curve,
     harmonic_balance_folds,
+    landscape,
     model_from_dict,
     nayfeh_curve,
     nayfeh_folds,

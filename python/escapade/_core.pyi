@@ -629,6 +629,42 @@ def harmonic_balance_folds(model: Duffing, *, omega_min: typing.SupportsFloat | 
     """
     The folds of the harmonic-balance curve: {Omega, amplitude}.
     """
+@typing.overload
+def landscape(model: Duffing, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    The model's landscape at model.Omega: every period-1 orbit shooting finds, stable or not, each as
+    periodic_orbits gives it with its 'name' (the paper's high, low and saddle; an array's HL: beam 1 high,
+    beam 2 low), 'unstable_dimension', 'index' (sign det(I - M)) and 'amplitudes' per displacement;
+    'stable' (their names), 'index_sum' and 'complete' (the indices sum to 1 when no orbit is missing)
+    with 'completeness', the check in words.
+    """
+@typing.overload
+def landscape(model: DuffingOU, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    The model's landscape at model.Omega: every period-1 orbit shooting finds, stable or not, each as
+    periodic_orbits gives it with its 'name' (the paper's high, low and saddle; an array's HL: beam 1 high,
+    beam 2 low), 'unstable_dimension', 'index' (sign det(I - M)) and 'amplitudes' per displacement;
+    'stable' (their names), 'index_sum' and 'complete' (the indices sum to 1 when no orbit is missing)
+    with 'completeness', the check in words.
+    """
+@typing.overload
+def landscape(model: DuffingBandpass, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    The model's landscape at model.Omega: every period-1 orbit shooting finds, stable or not, each as
+    periodic_orbits gives it with its 'name' (the paper's high, low and saddle; an array's HL: beam 1 high,
+    beam 2 low), 'unstable_dimension', 'index' (sign det(I - M)) and 'amplitudes' per displacement;
+    'stable' (their names), 'index_sum' and 'complete' (the indices sum to 1 when no orbit is missing)
+    with 'completeness', the check in words.
+    """
+@typing.overload
+def landscape(model: Helmholtz, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    The model's landscape at model.Omega: every period-1 orbit shooting finds, stable or not, each as
+    periodic_orbits gives it with its 'name' (the paper's high, low and saddle; an array's HL: beam 1 high,
+    beam 2 low), 'unstable_dimension', 'index' (sign det(I - M)) and 'amplitudes' per displacement;
+    'stable' (their names), 'index_sum' and 'complete' (the indices sum to 1 when no orbit is missing)
+    with 'completeness', the check in words.
+    """
 def model_from_dict(record: dict) -> typing.Any:
     """
     The model of a record: a dict of its parameters with its 'kind', or any output holding one under

@@ -2,6 +2,7 @@
 
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/models/registry.hpp"
+#include "escapade/core/orbit/landscape.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -22,11 +23,20 @@ EscapeProblem<S> make_escape_problem(const S& model, StartAttractor start, doubl
     throw std::invalid_argument("capture radius must be finite and >= 0 (0 picks a safe one)");
   if (!(divergence_bound > 0.0) || !std::isfinite(divergence_bound))
     throw std::invalid_argument("divergence bound must be positive and finite");
-  const auto attractors = bistable_attractors(continued_orbits(model));
-  if (!attractors)
-    throw std::invalid_argument("Omega = " + std::to_string(model.Omega) +
-                                " has no bistability (two stable period-1 orbits and a saddle); no " +
-                                to_string(start) + " attractor to escape from");
+  const std::vector<PeriodicOrbit<S>> orbits = continued_orbits(model);
+  const auto attractors = bistable_attractors(orbits);
+  if (!attractors) {
+    // What the landscape holds instead, by name (an array's LL, HL, LH).
+    const std::vector<std::string> stable = landscape_of(model, orbits).stable_names();
+    std::string names;
+    for (const std::string& n : stable) names += (names.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("Omega = " + std::to_string(model.Omega) + " has " + std::to_string(stable.size()) +
+                                " stable period-1 orbit" + (stable.size() == 1 ? "" : "s") +
+                                (names.empty() ? "" : " (" + names + ")") +
+                                ": no bistability (two stable orbits and a saddle), no " +
+                                to_string(start) + " attractor to escape from" +
+                                (stable.size() > 2 ? "; escapes between more attractors are not supported yet" : ""));
+  }
   EscapeProblem<S> p{model, *attractors, start, {}, {}};
   const PeriodicOrbit<S>& destination = p.destination_orbit();
   const std::vector<typename S::State> others = {p.attractors.saddle.y0, p.start_orbit().y0};
