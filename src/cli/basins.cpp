@@ -34,7 +34,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   BasinSettings s;
   cli::Frequency frequency;
   std::string out_prefix = "basins";
-  bool progress = true;
+  cli::ProgressDisplay display;
   CLI::App app{"basins " + std::string(version) + ": basins of attraction of " + S::equation +
                " (noise-free)\non the Poincare section at phase Omega t mod 2 pi (RK4). Labels 0.. are the stable "
                "period-1 orbits\n(\"high\"/\"low\" by amplitude when there are two), then diverged, then undetermined; "
@@ -54,7 +54,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   cli::add_number(app, "--divergence-bound", s.divergence_bound, "|x| at a section crossing past which a point diverged");
   cli::add_number(app, "--threads", s.threads, "OpenMP threads (0: all)");
   app.add_option("--out-prefix", out_prefix, "writes PATH.npy (labels) and PATH.json (sidecar)")->check(cli::file_path());
-  app.add_flag("!--no-progress", progress, "no progress line on stderr");
+  cli::add_progress_options(app, display);
   app.set_version_flag("--version", std::string(version));
   int exit_code = 0;
   if (!cli::parse(app, argc, argv, "basins", exit_code)) return exit_code;
@@ -86,7 +86,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
     // Under MPI, chunks of grid points from rank 0's counter; then each point's label is the one
     // rank that decided it.
     cli::Round round(p);
-    const cli::Ticker ticker("basins", &round.shown(), progress && session.root());
+    const cli::Ticker ticker("basins", &round.shown(), session.root() ? display : cli::ProgressDisplay{false, 0.0});
     r = compute_basins(model, stable, s, &p, round.source());
   }
   cli::reduce_labels(r.labels);

@@ -56,7 +56,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   std::string csv_path = "escape_mc_trials.csv", json_path = "escape_mc_summary.json";
   std::string checkpoint_path, resume_path;
   double checkpoint_every = 300.0;
-  bool progress = true;
+  cli::ProgressDisplay display;
   cli::Frequency frequency;
 
   CLI::App app{"escape_mc " + std::string(version) + ": Monte Carlo escape times of " + S::equation +
@@ -85,7 +85,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   app.add_option("--checkpoint", checkpoint_path, "checkpoint file (default: the --json path + .checkpoint)")->check(cli::file_path());
   cli::add_number(app, "--checkpoint-every", checkpoint_every, "seconds between checkpoints (0: none)");
   app.add_option("--resume", resume_path, "continue the run a checkpoint holds (the same settings)")->check(cli::file_path());
-  app.add_flag("!--no-progress", progress, "no progress line on stderr");
+  cli::add_progress_options(app, display);
   app.set_version_flag("--version", std::string(version));
   int exit_code = 0;
   if (!cli::parse(app, argc, argv, "escape_mc", exit_code)) return exit_code;
@@ -134,7 +134,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
       // Under MPI the round's progress shows every rank's work on rank 0, whose timer (and any
       // rank's signal) stops the round on all of them.
       cli::Round round(p);
-      const cli::Ticker ticker("escape_mc", &round.shown(), progress && session.root(),
+      const cli::Ticker ticker("escape_mc", &round.shown(), session.root() ? display : cli::ProgressDisplay{false, 0.0},
                                session.root() ? checkpoint_every : 0.0, cli::stop_run(round.shown()));
       part = run_ensemble(problem, settings, &p, &pending, round.source());
     }

@@ -34,7 +34,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   std::string json_path = "escape_rate_summary.json";
   std::string checkpoint_path, resume_path;
   double checkpoint_every = 300.0;
-  bool progress = true;
+  cli::ProgressDisplay display;
   cli::Frequency frequency;
 
   CLI::App app{"escape_rate " + std::string(version) + ": escape rate of " + S::equation +
@@ -69,7 +69,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   app.add_option("--checkpoint", checkpoint_path, "checkpoint file: the finished runs (default: the --json path + .checkpoint)")->check(cli::file_path());
   cli::add_number(app, "--checkpoint-every", checkpoint_every, "seconds between checkpoints (0: none)");
   app.add_option("--resume", resume_path, "continue the run a checkpoint holds (the same settings)")->check(cli::file_path());
-  app.add_flag("!--no-progress", progress, "no progress line on stderr");
+  cli::add_progress_options(app, display);
   app.set_version_flag("--version", std::string(version));
   app.footer("Exit status: 0 done; 2 bad input (nothing written); 3 the summary is written but the rate is unknown "
              "(runs stopped at --max-iterations); 128 + N stopped by signal N (the checkpoint holds the finished runs).");
@@ -131,7 +131,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
       ledger.put(std::size_t(at - schedule.runs.begin()), pack(r));
     };
     try {
-      const cli::Ticker ticker("escape_rate", &round.shown(), progress && session.root(),
+      const cli::Ticker ticker("escape_rate", &round.shown(), session.root() ? display : cli::ProgressDisplay{false, 0.0},
                                session.root() ? checkpoint_every : 0.0, [&] { write_checkpoint(gathered()); });
       result = rare_event_rate(problem, settings, &p, &schedule);
     } catch (...) {

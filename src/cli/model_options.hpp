@@ -7,6 +7,7 @@
 #include "escapade/io/text.hpp"
 #include "escapade/models/registry.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -38,7 +39,10 @@ void add_model_options(CLI::App& app, S& model, const ModelFile& file) {
          "JSON with the model (any escapade output, or sysid's); the options below override it");
   for (const Parameter<S>& p : S::parameters) {
     const std::string name = p.name;
-    add_number(app, name == "F" ? "-F,--forcing,--F" : "--" + name, model.*p.member, p.help);
+    std::string hyphenated = name;  // tau_c is also --tau-c, as every other option is spelled
+    std::replace(hyphenated.begin(), hyphenated.end(), '_', '-');
+    const std::string names = name == "F" ? "-F,--forcing,--F" : "--" + name + (hyphenated != name ? ",--" + hyphenated : "");
+    add_number(app, names, model.*p.member, p.help);
   }
 }
 

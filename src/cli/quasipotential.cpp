@@ -51,7 +51,7 @@ int run(int argc, char** argv, const cli::ModelFile& file) {
   QuasipotentialSettings s;
   std::string direction = "both", method = "both", out = "quasipotential";
   int curve = 0;
-  bool progress = true;
+  cli::ProgressDisplay display;
   cli::Frequency frequency;
   std::vector<std::string> mc_summaries;
   CLI::App app{"quasipotential " + std::string(version) + ": the least action U from each attractor of " + S::equation +
@@ -71,7 +71,7 @@ int run(int argc, char** argv, const cli::ModelFile& file) {
   cli::add_number(app, "--steps-per-period", s.action_plot.steps_per_period, "RK4 steps of the characteristics");
   cli::add_number(app, "--launch-level", s.action_plot.launch_level, "quadratic quasipotential of the launch points");
   cli::add_number(app, "--grid", s.minimum_action.steps_per_period, "direct method's finest grid points per period");
-  app.add_flag("!--no-progress", progress, "no progress line on stderr");
+  cli::add_progress_options(app, display);
   app.set_version_flag("--version", std::string(version));
   int exit_code = 0;
   if (!cli::parse(app, argc, argv, "quasipotential", exit_code)) return exit_code;
@@ -155,7 +155,7 @@ int run(int argc, char** argv, const cli::ModelFile& file) {
     Progress p;
     QuasipotentialCurve c;
     {
-      const cli::Ticker ticker("quasipotential", &p, progress);
+      const cli::Ticker ticker("quasipotential", &p, display);
       c = quasipotential_curve(model, curve, s, &p);
     }
     if (c.cancelled) return cli::interrupted_exit_code();

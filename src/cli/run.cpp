@@ -38,6 +38,12 @@ void draw_progress(double fraction, double seconds) {
 }
 void clear_progress() { std::fprintf(stderr, "\r%80s\r", ""); }
 
+void progress_line(const char* command, double fraction, double seconds) {
+  std::fprintf(stderr, "%s: %.1f%% done, %.0f s elapsed, ~%.0f s left\n", command, 100 * fraction, seconds,
+               fraction > 0 ? seconds * (1 - fraction) / fraction : 0.0);
+  std::fflush(stderr);
+}
+
 }  // namespace
 
 void remove_temporaries_on_signals() { handle_stop_signals(remove_temporaries_and_reraise); }
@@ -45,10 +51,19 @@ void catch_stop_signals() { handle_stop_signals(remember_signal); }
 int caught_signal() { return last_signal; }
 int interrupted_exit_code() { return last_signal ? 128 + last_signal : 130; }
 
-Ticker::Ticker(const char* command, Progress* progress, bool show, double every, std::function<void()> task)
+void add_progress_options(CLI::App& app, ProgressDisplay& display) {
+  app.add_flag("!--no-progress", display.on, "no progress on stderr");
+  add_number(app, "--progress-every", display.line_every,
+             "seconds between progress lines when stderr is not a terminal (a batch job's log)")
+      ->check(CLI::PositiveNumber);
+}
+
+Ticker::Ticker(const char* command, Progress* progress, const ProgressDisplay& display, double every,
+               std::function<void()> task)
     : command_(command),
       progress_(progress),
-      show_(show && progress && ::isatty(STDERR_FILENO)),
+      show_(display.on && progress && ::isatty(STDERR_FILENO)),
+      line_every_(display.on && progress && !::isatty(STDERR_FILENO) ? display.line_every : 0.0),
       every_(every),
       task_(std::move(task)),
       thread_([this] { loop(); }) {}
@@ -62,7 +77,7 @@ Ticker::~Ticker() {
 
 void Ticker::loop() {
   const auto t0 = std::chrono::steady_clock::now();
-  auto last = t0;
+  auto last = t0, last_line = t0;
   bool warned = false;
   for (int tick = 1; !stop_; ++tick) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -78,6 +93,10 @@ void Ticker::loop() {
       last = std::chrono::steady_clock::now();
     }
     if (show_ && tick % 25 == 0) draw_progress(progress_->fraction(), std::chrono::duration<double>(now - t0).count());
+    if (line_every_ > 0.0 && std::chrono::duration<double>(now - last_line).count() >= line_every_) {
+      progress_line(command_, progress_->fraction(), std::chrono::duration<double>(now - t0).count());
+      last_line = now;
+    }
   }
 }
 

@@ -42,13 +42,23 @@ int caught_signal();
 // The exit of a run that stopped part-way: 128 + the signal that stopped it (130 when none did).
 int interrupted_exit_code();
 
+// How a run shows its progress on stderr: on a terminal a line redrawn twice a second; otherwise
+// (a batch job's log, as under SLURM) a line of its own every `line_every` seconds.
+struct ProgressDisplay {
+  bool on = true;
+  double line_every = 30.0;
+};
+// --no-progress and --progress-every SECONDS.
+void add_progress_options(CLI::App& app, ProgressDisplay& display);
+
 // A run's one polling thread, from construction to destruction: every 20 ms it passes a caught
 // signal on to `progress` (cancel); every `every` seconds (0: never) it calls `task` (a failing
-// call is reported once on stderr, prefixed by `command`, and the run goes on); with `show`, on a
-// terminal, it redraws the progress line twice a second.
+// call is reported once on stderr, prefixed by `command`, and the run goes on); it shows the
+// progress as `display` says.
 class Ticker {
  public:
-  Ticker(const char* command, Progress* progress, bool show, double every = 0.0, std::function<void()> task = {});
+  Ticker(const char* command, Progress* progress, const ProgressDisplay& display, double every = 0.0,
+         std::function<void()> task = {});
   Ticker(const Ticker&) = delete;
   Ticker& operator=(const Ticker&) = delete;
   ~Ticker();
@@ -57,7 +67,8 @@ class Ticker {
   void loop();
   const char* const command_;
   Progress* const progress_;
-  const bool show_;
+  const bool show_;         // the redrawn line, on a terminal
+  const double line_every_;  // a line every so many seconds, off a terminal (0: none)
   const double every_;
   const std::function<void()> task_;
   std::atomic<bool> stop_{false};

@@ -90,3 +90,34 @@ def test_interrupt_writes_what_was_done(escape_mc, tmp_path):
     periods = [int(line.split(",")[2]) for line in (tmp_path / "trials.csv").read_text().splitlines()
                if line and line[0].isdigit()]
     assert len(periods) == 16 and 0 < max(periods) < 100000000  # censored where they stopped
+
+
+def test_a_batch_log_gets_progress_lines(escape_mc, tmp_path):
+    """stderr a file (a batch job's log): a progress line every --progress-every seconds, each with
+    the share done, rising; the test reads the lines as they come and stops the run after three."""
+    log = tmp_path / "log.txt"
+    with open(log, "w") as err:
+        p = subprocess.Popen([escape_mc, f"--csv={tmp_path / 't.csv'}", f"--json={tmp_path / 's.json'}", "--sigma",
+                              "0.001", "--trials", "4", "--periods", "2000000", "--progress-every", "0.2"],
+                             stdout=subprocess.DEVNULL, stderr=err)
+        deadline = time.monotonic() + 600
+        while p.poll() is None and time.monotonic() < deadline and log.read_text().count("% done") < 3:
+            time.sleep(0.05)
+        p.send_signal(signal.SIGINT)
+        p.wait(timeout=60)
+    lines = [line for line in log.read_text().splitlines() if "% done" in line]
+    assert len(lines) >= 3, log.read_text()
+    shares = [float(line.split(": ")[1].split("%")[0]) for line in lines]
+    assert all(line.startswith("escape_mc: ") and "s elapsed" in line for line in lines)
+    assert shares == sorted(shares) and shares[-1] < 100
+    # --no-progress: none.
+    quiet = run(escape_mc, tmp_path, *SMALL)
+    assert quiet.returncode == 0 and "% done" not in quiet.stderr
+
+
+def test_model_options_take_hyphens_like_every_option(escape_mc, tmp_path):
+    r = run(escape_mc, tmp_path, "--system", "duffing_ou", "--tau-c", "0.25", *SMALL)
+    assert r.returncode == 0, r.stderr
+    assert json.loads((tmp_path / "summary.json").read_text())["settings"]["model"]["tau_c"] == 0.25
+    r = run(escape_mc, tmp_path, "--system", "duffing_ou", "--tau_c", "0.5", *SMALL)
+    assert r.returncode == 0, r.stderr

@@ -70,7 +70,7 @@ def main(argv=None):
     p.add_argument("--out", required=True, help="output folder (created)")
     p.add_argument("--quick", action="store_true", help="reduced sizes: a few minutes on two cores")
     p.add_argument("--only", nargs="+", metavar="FIGURE",
-                   choices=list(FIGURES), help="make only these figures")
+                   choices=list(FIGURES), help="make only these figures, of: " + ", ".join(FIGURES))
     p.add_argument("--paper-scheme", action="store_true",
                    help="the Monte Carlo with the paper's explicit Euler-Maruyama at dt = 1e-4 (its own numbers; slower)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
