@@ -4,6 +4,7 @@
 #include "escapade/core/ode/rk4.hpp"
 #include "escapade/core/orbit/attractors.hpp"
 #include "escapade/models/registry.hpp"
+#include "escapade/orbit/setup_bound.hpp"
 
 #include <omp.h>
 
@@ -216,6 +217,7 @@ BasinResult<S> compute_basins(const S& model, const std::vector<PeriodicOrbit<S>
   const auto start = std::chrono::steady_clock::now();
   validate(settings);
   validate_model(model);
+  check_setup_work(model);
   if (stable_orbits.empty()) throw std::invalid_argument("no stable orbit to compute basins of");
   if (stable_orbits.size() > 250) throw std::invalid_argument("too many orbits for 8-bit labels");
   for (std::size_t a = 0; a < stable_orbits.size(); ++a) {
@@ -307,6 +309,7 @@ template <class S>
 BasinResult<S> compute_basins(const S& model, const BasinSettings& settings, Progress* progress) {
   validate(settings);
   validate_model(model);
+  check_setup_work(model);
   std::vector<PeriodicOrbit<S>> stable;
   for (const PeriodicOrbit<S>& o : continued_orbits(model))
     if (o.stability == Stability::stable) stable.push_back(o);

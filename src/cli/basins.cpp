@@ -13,6 +13,7 @@
 #include "escapade/basins/record.hpp"
 #include "escapade/io/model_json.hpp"
 #include "escapade/version.hpp"
+#include "escapade/orbit/setup_bound.hpp"
 #include "session.hpp"
 
 #include <cmath>
@@ -61,6 +62,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
 
   cli::apply_frequency(frequency, model.Omega);
   validate_model(model);
+  check_setup_work(model);
   validate(s);
   if (out_prefix.empty() || out_prefix.back() == '/' || std::filesystem::is_directory(out_prefix))
     throw std::invalid_argument("--out-prefix must name a file prefix (PATH gives PATH.npy and PATH.json), not a directory");

@@ -2,6 +2,7 @@
 
 #include "escapade/core/orbit/attractors.hpp"
 #include "escapade/models/registry.hpp"
+#include "escapade/orbit/setup_bound.hpp"
 
 #include <Eigen/Dense>
 
@@ -193,6 +194,7 @@ template <class S>
 FrequencyResponse<S> continue_frequency_response(const S& model, const ContinuationSettings& s) {
   constexpr int n = S::dim;
   validate_model(model);
+  check_setup_work(model);
   const Parameter<S>& parameter = parameter_named<S>(s.parameter);
   if (!parameter.continuable)
     throw std::invalid_argument("continuation cannot vary " + s.parameter + " (it is not a continuable parameter)");

@@ -2,6 +2,7 @@
 
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/models/registry.hpp"
+#include "escapade/orbit/setup_bound.hpp"
 #include "escapade/core/orbit/landscape.hpp"
 
 #include <stdexcept>
@@ -19,6 +20,7 @@ template <class S>
 EscapeProblem<S> make_escape_problem(const S& model, StartAttractor start, double capture_radius,
                                      double divergence_bound) {
   validate_model(model);
+  check_setup_work(model);
   if (!(capture_radius >= 0.0) || !std::isfinite(capture_radius))
     throw std::invalid_argument("capture radius must be finite and >= 0 (0 picks a safe one)");
   if (!(divergence_bound > 0.0) || !std::isfinite(divergence_bound))

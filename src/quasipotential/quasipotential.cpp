@@ -6,6 +6,7 @@
 #include "escapade/core/orbit/attractors.hpp"
 #include "escapade/models/registry.hpp"
 #include "escapade/quasipotential/quasipotential.hpp"
+#include "escapade/orbit/setup_bound.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -193,6 +194,7 @@ Quasipotential<S> quasipotential(const S& model, Direction direction, const Quas
     not_plane<S>();
   } else {
     validate_model(model);
+    check_setup_work(model);
     require_velocity_noise(model);
     const auto attractors = bistable_attractors(continued_orbits(model));
     if (!attractors)
@@ -229,6 +231,7 @@ QuasipotentialCurve quasipotential_curve(const S& model, int count, const Quasip
     if (count < 1) throw std::invalid_argument("the curve needs at least one frequency");
     if (!settings.shooting && !settings.direct) throw std::invalid_argument("pick a method: shooting or direct");
     validate_model(model);
+    check_setup_work(model);
     require_velocity_noise(model);
     const auto started = std::chrono::steady_clock::now();
     const FrequencyResponse<S> response = continue_frequency_response(model);

@@ -154,6 +154,8 @@ def test_model_files_are_read_once_whole_and_complete(tmp_path):
     (["--system", "duffing_bandpass", "--bandwidth", "0"], "bandwidth must be positive"),
     (["--system", "duffing_ou", "--tau_c", "1e-300"], "too stiff"),
     (["--system", "duffing_ou", "--tau_c", "0"], "tau_c must be positive"),
+    # Inside validate_model's bound but not the set-up's: its capture checks would run for hours.
+    (["--system", "duffing_bandpass", "--bandwidth", "1e5"], "too stiff for the set-up"),
 ])
 def test_values_no_run_can_use_are_refused_at_once(tmp_path, args, words):
     refused(run([built("escape_mc"), *args, "--no-progress"], tmp_path, timeout=30), words)
@@ -258,3 +260,15 @@ def test_barrier_fit_warns_where_the_asymptotics_cannot_hold():
     assert quiet["warning"] is None
     with pytest.raises(ValueError, match="must be a finite number"):
         escapade.barrier_fit([0.004, float("nan")], [1e-3, 1e-4], events=[1, 1])
+
+
+def test_a_model_too_stiff_for_the_set_up_is_refused_before_it(tmp_path):
+    # Band-pass noise of bandwidth 1e5 needs 2.8e5 RK4 steps a period: the capture checks alone would
+    # take hours without polling for a signal; every entry point refuses it at once.
+    refused(run([built("basins"), "--system", "duffing_bandpass", "--bandwidth", "1e5", "--no-progress"], tmp_path,
+                timeout=30), "too stiff for the set-up")
+    refused(run([built("escape_rate"), "--system", "duffing_bandpass", "--bandwidth", "1e5", "--no-progress"], tmp_path,
+                timeout=30), "too stiff for the set-up")
+    with pytest.raises(ValueError, match="too stiff for the set-up"):
+        escapade.basins(escapade.DuffingBandpass(bandwidth=1e5), nx=3, nv=3)
+    assert os.listdir(tmp_path) == []
