@@ -14,8 +14,9 @@ namespace escapade::bindings {
 
 namespace {
 
+// The keyword arguments of a model, or a dict of its parameters (a record's "model").
 template <class S>
-S model_from_kwargs(const py::kwargs& kwargs) {
+S model_from_kwargs(const py::dict& kwargs) {
   S model = model_from_json<S>(to_json_value(kwargs), std::string(S::kind) + " model");
   validate_model(model);
   return model;
@@ -35,12 +36,7 @@ void bind_model(py::module_& m, const char* name) {
   std::string doc = std::string(S::equation) + "\n\nParameters (keywords):";
   for (const Parameter<S>& p : S::parameters) doc += std::string("\n  ") + p.name + ": " + p.help;
   py::class_<S> c(m, name, doc.c_str());
-  c.def(py::init([](const py::dict& parameters) {
-          S model = model_from_json<S>(to_json_value(parameters), std::string(S::kind) + " model");
-          validate_model(model);
-          return model;
-        }),
-        py::arg("parameters"),
+  c.def(py::init([](const py::dict& parameters) { return model_from_kwargs<S>(parameters); }), py::arg("parameters"),
         "The model from a dict of its parameters (a record's 'model', its 'kind' included; how a pickle\n"
         "rebuilds it); the rest keep their defaults.");
   c.def(py::init([](const py::kwargs& kwargs) { return model_from_kwargs<S>(kwargs); }),

@@ -52,8 +52,7 @@ def from_json(j):
 
 def _csv_header(path) -> tuple[str | None, dict | None]:
     """The command and settings a CSV's first comment line names (None, None for another file)."""
-    if not stat.S_ISREG(os.stat(path).st_mode):
-        raise ValueError(f"{path}: not a regular file")
+    _regular(path)
     with open(path, encoding="utf-8") as f:
         first = f.readline(1 << 20).rstrip("\n")
     if not first.startswith("# ") or "; settings: " not in first:
@@ -102,12 +101,17 @@ def _partner(path: pathlib.Path, suffix: str, match) -> pathlib.Path | None:
 _MAX_BYTES = 1 << 30
 
 
-def _read_text(path: pathlib.Path, limit: int = _MAX_BYTES) -> str:
-    """A regular file's text, at most `limit` bytes; ValueError for a device, FIFO or directory (which
-    could block or never end) or a larger file."""
+def _regular(path) -> os.stat_result:
+    """The file's status; ValueError for a device, FIFO or directory (which could block or never end)."""
     st = os.stat(path)
     if not stat.S_ISREG(st.st_mode):
         raise ValueError(f"{path}: not a regular file")
+    return st
+
+
+def _read_text(path: pathlib.Path, limit: int = _MAX_BYTES) -> str:
+    """A regular file's text, at most `limit` bytes; ValueError for any other file or a larger one."""
+    st = _regular(path)
     if st.st_size > limit:
         raise ValueError(f"{path}: {st.st_size} bytes, more than the {limit} an output of escapade holds")
     with open(path, encoding="utf-8") as f:

@@ -418,10 +418,11 @@ def main(argv=None):
     out = pathlib.Path(a.out) if a.out else pathlib.Path(a.files[0]).with_suffix(".png")
     if not a.out and out.resolve() == pathlib.Path(a.files[0]).resolve():
         out = out.with_name(out.stem + "_plot.png")
-    formats = (".png", ".pdf", ".svg")
+    # The formats a picture is written in, with the metadata keys that carry what it shows.
+    key = {".png": ("Software", "Description"), ".pdf": ("Creator", "Subject"), ".svg": ("Creator", "Description")}
     problem = None
-    if out.suffix.lower() not in formats:
-        problem = f"--out {out}: the picture's name ends in {', '.join(formats)}"
+    if out.suffix.lower() not in key:
+        problem = f"--out {out}: the picture's name ends in {', '.join(key)}"
     elif not out.name or out.is_dir():
         problem = f"--out {out}: a directory, not a picture's name"
     elif not out.parent.is_dir():
@@ -437,7 +438,6 @@ def main(argv=None):
     described = [{k: r.get("settings", {}).get(k, r.get(k)) for k in ("model", "sigma", "seed", "scheme", "version")
                   if k in r.get("settings", {}) or k in r} for r in results]
     text = dumps(dict(files=[str(f) for f in a.files], results=described), default=str)
-    key = {".png": ("Software", "Description"), ".pdf": ("Creator", "Subject"), ".svg": ("Creator", "Description")}
     meta = dict(zip(key[out.suffix.lower()], (f"escapade {__version__}", text)))
     try:
         write_atomic(out, lambda tmp: fig.savefig(tmp, dpi=150, bbox_inches="tight", metadata=meta,

@@ -88,7 +88,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
     // Under MPI, chunks of grid points from rank 0's counter; then each point's label is the one
     // rank that decided it.
     cli::Round round(p);
-    const cli::Ticker ticker("basins", &round.shown(), session.root() ? display : cli::ProgressDisplay{false, 0.0});
+    const cli::Ticker ticker("basins", &round.shown(), display.only_if(session.root()));
     r = compute_basins(model, stable, s, &p, round.source());
   }
   cli::reduce_labels(r.labels);

@@ -134,7 +134,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
       // Under MPI the round's progress shows every rank's work on rank 0, whose timer (and any
       // rank's signal) stops the round on all of them.
       cli::Round round(p);
-      const cli::Ticker ticker("escape_mc", &round.shown(), session.root() ? display : cli::ProgressDisplay{false, 0.0},
+      const cli::Ticker ticker("escape_mc", &round.shown(), display.only_if(session.root()),
                                session.root() ? checkpoint_every : 0.0, cli::stop_run(round.shown()));
       part = run_ensemble(problem, settings, &p, &pending, round.source());
     }

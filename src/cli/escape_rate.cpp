@@ -131,7 +131,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
       ledger.put(std::size_t(at - schedule.runs.begin()), pack(r));
     };
     try {
-      const cli::Ticker ticker("escape_rate", &round.shown(), session.root() ? display : cli::ProgressDisplay{false, 0.0},
+      const cli::Ticker ticker("escape_rate", &round.shown(), display.only_if(session.root()),
                                session.root() ? checkpoint_every : 0.0, [&] { write_checkpoint(gathered()); });
       result = rare_event_rate(problem, settings, &p, &schedule);
     } catch (...) {

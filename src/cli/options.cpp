@@ -68,13 +68,23 @@ nlohmann::json read_json_file(const std::string& path, const std::string& option
   }
 }
 
-ModelFile model_file(int argc, char** argv) {
-  ModelFile file;
+namespace {
+// The value the arguments give an option (--name VALUE or --name=VALUE; the last one), or "".
+std::string option_value(int argc, char** argv, const std::string& name) {
+  std::string value;
+  const std::string eq = name + "=";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--model" && i + 1 < argc) file.path = argv[i + 1];
-    if (a.rfind("--model=", 0) == 0) file.path = a.substr(8);
+    if (a == name && i + 1 < argc) value = argv[i + 1];
+    if (a.rfind(eq, 0) == 0) value = a.substr(eq.size());
   }
+  return value;
+}
+}  // namespace
+
+ModelFile model_file(int argc, char** argv) {
+  ModelFile file;
+  file.path = option_value(argc, argv, "--model");
   if (file.path.empty()) return file;
   try {
     file.json = read_json_file(file.path, "--model");
@@ -91,16 +101,7 @@ nlohmann::json ModelFile::read(const std::string& path_given) const {
 }
 
 std::string system_kind(int argc, char** argv, const ModelFile& file) {
-  std::string kind;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* name, std::string& out) {
-      const std::string flag = name, eq = flag + "=";
-      if (a == flag && i + 1 < argc) out = argv[i + 1];
-      if (a.rfind(eq, 0) == 0) out = a.substr(eq.size());
-    };
-    value("--system", kind);
-  }
+  const std::string kind = option_value(argc, argv, "--system");
   if (!kind.empty()) return kind;
   if (!file.path.empty() && file.error.empty()) {
     try {

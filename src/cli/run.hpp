@@ -47,6 +47,8 @@ int interrupted_exit_code();
 struct ProgressDisplay {
   bool on = true;
   double line_every = 30.0;
+  // This display where `shown` (the MPI rank that reports), none elsewhere.
+  ProgressDisplay only_if(bool shown) const { return {on && shown, line_every}; }
 };
 // --no-progress and --progress-every SECONDS.
 void add_progress_options(CLI::App& app, ProgressDisplay& display);

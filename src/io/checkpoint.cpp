@@ -44,13 +44,9 @@ void check_checkpoint(const nlohmann::json& c, const std::string& command, const
     throw std::invalid_argument(source + " was written by escapade " + quote_for_message(c["version"].get<std::string>()) +
                                 ", not " + version +
                                 ": resume it with that version, or start again");
-  {
-    nlohmann::json content = c;
-    content.erase("checksum");
-    if (!c.contains("checksum") || !c["checksum"].is_string() || c["checksum"].get<std::string>() != checksum_of(content))
-      throw std::invalid_argument(source + " is a damaged checkpoint: its checksum does not match its content "
-                                  "(a changed or cut file); start the run again");
-  }
+  if (!c.contains("checksum") || sealed(c)["checksum"] != c["checksum"])
+    throw std::invalid_argument(source + " is a damaged checkpoint: its checksum does not match its content "
+                                "(a changed or cut file); start the run again");
   const nlohmann::json& theirs = c["settings"];
   for (auto it = settings.begin(); it != settings.end(); ++it)
     if (!theirs.contains(it.key()) || theirs[it.key()] != it.value())

@@ -120,7 +120,8 @@ std::vector<AmsRun> read_rare_checkpoint(const nlohmann::json& c, const nlohmann
     std::vector<bool> seen(runs, false);
     for (const auto& j : c.at("finished")) {
       AmsRun r = ams_run_from_json(j);
-      if (!j.at("run").is_number_integer() || j.at("run").get<std::int64_t>() < 0 || r.run < first || r.run >= first + runs || seen[r.run - first] || r.cancelled)
+      const bool index = j.at("run").is_number_integer() && j.at("run").get<std::int64_t>() >= 0;
+      if (!index || r.run < first || r.run >= first + runs || seen[r.run - first] || r.cancelled)
         throw std::invalid_argument("run " + std::to_string(r.run) + " is outside the settings' runs, twice or unfinished");
       const int replicas = settings.at("replicas").get<int>();
       const bool finite = std::isfinite(r.probability) && std::isfinite(r.excursion_rate) && std::isfinite(r.rate) &&

@@ -6,9 +6,9 @@
 // the map carries a large ball into itself (Lefschetz), so another sum says the list is short.
 //
 // Names: a model may name its orbits itself (s.orbit_names(section points): an array's "HL", beam 1
-// high and beam 2 low, from the uncoupled beams' orbits); a one-degree-of-freedom model's two stable orbits and the
-// saddle between them are "high", "low" and "saddle" (the paper's names); any other orbit is named
-// by its stability and rank ("stable3", "saddle2", "unstable1"), by amplitude.
+// high and beam 2 low); a one-degree-of-freedom model's two stable orbits and the saddle between
+// them are "high", "low" and "saddle" (the paper's names); any other orbit is named by its
+// stability and rank ("stable3", "saddle2", "unstable1"), by amplitude.
 #include "escapade/core/ode/rk4.hpp"
 #include "escapade/core/orbit/attractors.hpp"
 
