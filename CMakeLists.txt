@@ -121,6 +121,7 @@ add_library(escapade STATIC
   src/rare/rare_event.cpp
   src/rare/record.cpp
   src/statistics/barrier_fit.cpp
+  src/statistics/destinations.cpp
   src/statistics/distributions.cpp
   src/statistics/rate.cpp
   src/statistics/record.cpp

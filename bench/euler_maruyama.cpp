@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   const std::uint32_t trials = argc > 1 ? std::uint32_t(std::atoi(argv[1])) : 64;
   const std::int64_t periods = argc > 2 ? std::atoll(argv[2]) : 10;
   const int repeats = 5;
-  const EscapeProblem<Duffing> problem = make_escape_problem(Duffing{}, StartAttractor::high);
+  const EscapeProblem<Duffing> problem = make_escape_problem(Duffing{});
   for (int threads : {1, 2}) {
     EnsembleSettings s;
     s.sigma = 0.0045;

@@ -31,22 +31,27 @@ EnsembleSettings settings(double sigma, std::uint32_t trials, std::int64_t perio
   return s;
 }
 
+EscapeSettings escape_settings(const std::string& start, const std::vector<std::string>& to, double capture_radius,
+                               double divergence_bound) {
+  return EscapeSettings{start, to, capture_radius, divergence_bound};
+}
+
 template <class S>
 py::dict ensemble_dict(const EscapeProblem<S>& problem, const EnsembleSettings& s, const EnsembleRun& run, double tail,
                        double seconds) {
   py::dict d = to_python(ensemble_summary(problem, s, run, tail, seconds));
-  d["trials"] = to_python(trials_table<S>(run.trials));
+  d["trials"] = to_python(trials_table(problem, run.trials));
   return d;
 }
 
 template <class S>
 py::dict ensemble(const S& model, double sigma, std::uint32_t trials, std::int64_t periods, double dt,
                   std::int64_t steps_per_period, const std::string& scheme, std::uint64_t seed, int threads, const std::string& start,
-                  double capture_radius, double divergence_bound, std::uint32_t first_trial, double tail_start,
+                  const std::vector<std::string>& to, double capture_radius, double divergence_bound, std::uint32_t first_trial, double tail_start,
                   const py::object& progress) {
   const EnsembleSettings s = settings(sigma, trials, periods, dt, steps_per_period, scheme, seed, threads, first_trial);
   validate(s, model);
-  const StartAttractor from = start_named(start);
+  const EscapeSettings x = escape_settings(start, to, capture_radius, divergence_bound);
   EscapeProblem<S> problem;
   EnsembleRun run;
   Progress p;
@@ -58,7 +63,7 @@ py::dict ensemble(const S& model, double sigma, std::uint32_t trials, std::int64
   try {
     watched(
         [&] {
-          problem = make_escape_problem(model, from, capture_radius, divergence_bound);
+          problem = make_escape_problem(model, x);
           t0 = std::chrono::steady_clock::now();
           if (!p.cancelled()) run = run_ensemble(problem, s, &p);  // the set-up (about a second) does not poll
           wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -76,14 +81,12 @@ py::dict ensemble(const S& model, double sigma, std::uint32_t trials, std::int64
 
 template <class S>
 py::dict replay(const S& model, double sigma, std::uint32_t trial, std::int64_t periods, double dt,
-                std::int64_t steps_per_period, const std::string& scheme, std::uint64_t seed, const std::string& start, double capture_radius,
-                double divergence_bound) {
+                std::int64_t steps_per_period, const std::string& scheme, std::uint64_t seed, const std::string& start,
+                const std::vector<std::string>& to, double capture_radius, double divergence_bound) {
   const EnsembleSettings s = settings(sigma, 1, periods, dt, steps_per_period, scheme, seed, 1, trial);
   validate(s, model);
-  const StartAttractor from = start_named(start);
-  const TrialReplay<S> r = watched([&] {
-    return replay_trial(make_escape_problem(model, from, capture_radius, divergence_bound), s, trial);
-  });
+  const EscapeSettings x = escape_settings(start, to, capture_radius, divergence_bound);
+  const TrialReplay<S> r = watched([&] { return replay_trial(make_escape_problem(model, x), s, trial); });
   return to_python(to_json(r));
 }
 
@@ -95,37 +98,42 @@ void bind_for(py::module_& m) {
   m.def("run_ensemble", &ensemble<S>, py::arg("model"), py::arg("sigma"), py::kw_only(), py::arg("trials") = e.trials,
         py::arg("periods") = e.periods, py::arg("dt") = e.dt, py::arg("steps_per_period") = e.steps_per_period,
         py::arg("scheme") = e.scheme, py::arg("seed") = e.seed, py::arg("threads") = e.threads,
-        py::arg("start") = to_string(x.start), py::arg("capture_radius") = x.capture_radius,
+        py::arg("start") = x.from, py::arg("to") = x.to, py::arg("capture_radius") = x.capture_radius,
         py::arg("divergence_bound") = x.divergence_bound, py::arg("first_trial") = e.first_trial,
         py::arg("tail_start") = st.tail_start, py::arg("progress") = py::none(),
         "Monte Carlo escape trials: escape_mc's summary and its per-trial table under 'trials'. Releases the\n"
         "GIL; progress(done, total) is called in trial-periods a few times a second; Ctrl-C stops the run and\n"
         "raises KeyboardInterrupt carrying the partial result as its .result.\n\n"
         "Keys: settings {version, model, period, sigma, scheme, dt_requested, dt_eff, steps_per_period,\n"
-        "periods, trials, first_trial, seed, rng, start, tail_start}, problem {start, attractors {high, low,\n"
-        "saddle}, escape_criterion {rule, destination, capture_center, capture_radius, capture_check,\n"
-        "divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,\n"
+        "periods, trials, first_trial, seed, rng, start, to, tail_start}, problem {start, to, attractors\n"
+        "{<orbit name>: orbit}, landscape, escape_criterion {rule, destination, capture_center,\n"
+        "capture_radius, capture_check, destinations [{name, capture_center, capture_radius,\n"
+        "capture_check}], divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,\n"
         "lower_quartile, upper_quartile (each {probability, reached, value, lower, upper}), escape_rate\n"
         "{rate_per_period, lower, upper, confidence, tail_start, events, exposure[, undefined]},\n"
         "survival_kaplan_meier {time, survival, std_error, at_risk, events}, survival_resampled {time, mean,\n"
-        "std_dev, bin_size, draws}}, interrupted, wall_seconds; and trials {trial, outcome, periods, <state\n"
-        "names>} (escape_mc's CSV).");
+        "std_dev, bin_size, draws}}, destinations [{name, escaped, share, share_lower, share_upper,\n"
+        "escape_rate, cumulative_incidence {time, incidence}}], interrupted, wall_seconds; and trials\n"
+        "{trial, outcome, periods, destination, <state names>} (escape_mc's CSV). start and to name\n"
+        "attractors of the landscape (to: default every other stable orbit).");
   m.def("replay_trial", &replay<S>, py::arg("model"), py::arg("sigma"), py::arg("trial"), py::kw_only(),
         py::arg("periods") = e.periods, py::arg("dt") = e.dt, py::arg("steps_per_period") = e.steps_per_period,
-        py::arg("scheme") = e.scheme, py::arg("seed") = e.seed, py::arg("start") = to_string(x.start),
+        py::arg("scheme") = e.scheme, py::arg("seed") = e.seed, py::arg("start") = x.from, py::arg("to") = x.to,
         py::arg("capture_radius") = x.capture_radius, py::arg("divergence_bound") = x.divergence_bound,
         "One trial alone, bit for bit as in run_ensemble, with its section point after every period:\n"
         "{trial, outcome, periods, section_points (periods x dim), state_names}.");
   m.def(
       "attractors",
-      [](const S& model, const std::string& start, double capture_radius, double divergence_bound) {
-        const StartAttractor from = start_named(start);
-        return to_python(to_json(watched([&] { return make_escape_problem(model, from, capture_radius, divergence_bound); })));
+      [](const S& model, const std::string& start, const std::vector<std::string>& to, double capture_radius,
+         double divergence_bound) {
+        const EscapeSettings x = escape_settings(start, to, capture_radius, divergence_bound);
+        return to_python(to_json(watched([&] { return make_escape_problem(model, x); })));
       },
-      py::arg("model"), py::kw_only(), py::arg("start") = to_string(x.start), py::arg("capture_radius") = x.capture_radius,
-      py::arg("divergence_bound") = x.divergence_bound,
-      "The high and low attractors, the saddle, and the destination's capture ball: escape_mc's 'problem'\n"
-      "{start, attractors {high, low, saddle}, escape_criterion}; ValueError without bistability.");
+      py::arg("model"), py::kw_only(), py::arg("start") = x.from, py::arg("to") = x.to,
+      py::arg("capture_radius") = x.capture_radius, py::arg("divergence_bound") = x.divergence_bound,
+      "The escape problem: every orbit at Omega by name, the start attractor, the destinations and their\n"
+      "capture balls: escape_mc's 'problem' {start, to, attractors {<name>: orbit}, landscape,\n"
+      "escape_criterion}; ValueError when start or a destination names no stable orbit.");
 }
 
 }  // namespace
@@ -144,7 +152,8 @@ void bind_mc(py::module_& m) {
   d["threads"] = e.threads;
   const EscapeSettings x{};
   d = defaults(m, "escape");
-  d["start"] = to_string(x.start);
+  d["start"] = x.from;
+  d["to"] = x.to;
   d["capture_radius"] = x.capture_radius;
   d["divergence_bound"] = x.divergence_bound;
   const StatisticsSettings st{};

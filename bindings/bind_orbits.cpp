@@ -113,13 +113,16 @@ void bind_for(py::module_& m) {
   m.def(
       "continuation",
       [](const S& model, const std::string& parameter, double lower, double upper, double max_step,
-         int steps_per_period) {
-        return response(model, continuation_settings(parameter, lower, upper, default_f_n, max_step, steps_per_period));
+         int steps_per_period, const std::string& start) {
+        ContinuationSettings s = continuation_settings(parameter, lower, upper, default_f_n, max_step, steps_per_period);
+        s.start = start;
+        return response(model, s);
       },
       py::arg("model"), py::arg("parameter"), py::arg("lower"), py::arg("upper"), py::kw_only(),
-      py::arg("max_step") = c.max_step, py::arg("steps_per_period") = c.steps_per_period,
-      "The period-1 orbits continued in any continuable parameter (F, beta, ...) over [lower, upper], as\n"
-      "frequency_response gives them for Omega.");
+      py::arg("max_step") = c.max_step, py::arg("steps_per_period") = c.steps_per_period, py::arg("start") = c.start,
+      "The period-1 orbits continued in any continuable parameter (F, beta, kappa, ...) over [lower, upper],\n"
+      "as frequency_response gives them for Omega, from the orbit named `start` in the landscape at\n"
+      "`lower` (\"\": the lowest); special points under folds, period_doublings and branch_points.");
 }
 
 }  // namespace

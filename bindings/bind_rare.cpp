@@ -16,7 +16,7 @@ namespace {
 template <class S>
 py::dict rare(const S& model, double sigma, const std::string& score, int replicas, int kill, int runs, double dt,
               std::int64_t steps_per_period, const std::string& scheme, std::uint64_t seed, int threads, const std::string& start,
-              double start_level, std::int64_t burn_in, std::uint32_t first_run, std::int64_t max_iterations,
+              const std::vector<std::string>& to, double start_level, std::int64_t burn_in, std::uint32_t first_run, std::int64_t max_iterations,
               std::int64_t max_periods, double capture_radius, double divergence_bound, const py::object& progress) {
   RareEventSettings s;
   s.sigma = sigma;
@@ -35,14 +35,14 @@ py::dict rare(const S& model, double sigma, const std::string& score, int replic
   s.ams.max_iterations = max_iterations;
   s.ams.max_steps = max_periods;
   validate(s, model);
-  const StartAttractor from = start_named(start);
+  const EscapeSettings x{start, to, capture_radius, divergence_bound};
   Progress p;
   EscapeProblem<S> problem;
   RareEventResult<S> result;
   try {
     watched(
         [&] {
-          problem = make_escape_problem(model, from, capture_radius, divergence_bound);
+          problem = make_escape_problem(model, x);
           if (!p.cancelled()) result = rare_event_rate(problem, s, &p);
           return 0;
         },
@@ -63,8 +63,8 @@ void bind_for(py::module_& m) {
   m.def("rare_event_rate", &rare<S>, py::arg("model"), py::arg("sigma"), py::kw_only(), py::arg("score") = r.score,
         py::arg("replicas") = r.ams.replicas, py::arg("kill") = r.ams.kill, py::arg("runs") = r.ams.runs,
         py::arg("dt") = r.dt, py::arg("steps_per_period") = r.steps_per_period, py::arg("scheme") = r.scheme,
-        py::arg("seed") = r.ams.seed, py::arg("threads") = r.ams.threads, py::arg("start") = to_string(x.start),
-        py::arg("start_level") = r.start_level, py::arg("burn_in") = r.burn_in, py::arg("first_run") = r.ams.first_run,
+        py::arg("seed") = r.ams.seed, py::arg("threads") = r.ams.threads, py::arg("start") = x.from,
+        py::arg("to") = x.to, py::arg("start_level") = r.start_level, py::arg("burn_in") = r.burn_in, py::arg("first_run") = r.ams.first_run,
         py::arg("max_iterations") = r.ams.max_iterations, py::arg("max_periods") = r.ams.max_steps,
         py::arg("capture_radius") = x.capture_radius, py::arg("divergence_bound") = x.divergence_bound,
         py::arg("progress") = py::none(),

@@ -85,7 +85,7 @@ class Deriver:
     def describe(self, table: dict, path: str, where: str) -> dict:
         entry = table.get(path)
         if entry is None:
-            if path.endswith("[]"):  # an array's elements are described by the array
+            if path.endswith("[]") or path.endswith("{}"):  # elements are described by their array or map
                 return {}
             self.missing.append(f"{where}{path}")
             return {"description": ""}
@@ -96,6 +96,10 @@ class Deriver:
         info = self.describe(table, path, where) if path else {}
         extra_types = set(info.pop("type", []))
         info.pop("keep", None)
+        if info.pop("map", False):  # an object keyed by names (orbits, coordinates): one schema for every value
+            members = [x for v in values if isinstance(v, dict) for x in v.values()]
+            return {**info, "type": "object", "additionalProperties": self.node(members, path + "{}", table, where)
+                    if members else {}}
         names = {json_type(v) for v in values} | extra_types
         objects = [v for v in values if isinstance(v, dict)]
         arrays = [v for v in values if isinstance(v, list)]

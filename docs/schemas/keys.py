@@ -3,8 +3,9 @@
 derive.py joins these to the structure the commands write (docs/schemas/<kind>.schema.json); the
 site's output reference renders them. Paths are dotted, "[]" for an array's elements. A value is the
 description, or a dict with "description" and optionally "type" (JSON types the samples cannot
-show, e.g. a string that is null in every sample) or "keep" (a key the samples never write, with
-why: it stays in the schema, optional). Array elements ("...[]") need no line of their own.
+show, e.g. a string that is null in every sample), "keep" (a key the samples never write, with
+why: it stays in the schema, optional) or "map" (an object keyed by names, an orbit's or a
+coordinate's: one schema for every value, "{}" in the path of what it holds). Array elements ("...[]") need no line of their own.
 Groups that several records share (a run's noise settings, the escape problem, a fit) are written
 once below and put under each record's prefix, as the C++ writes them from one function."""
 
@@ -68,23 +69,75 @@ NOISE_SETTINGS = {  # noise_settings(): escape_mc's and escape_rate's "settings"
     "steps_per_period": "the steps per forcing period used",
     "seed": "seed of the counter-based noise",
     "rng": "the noise stream: Philox4x32-10 keyed by seed and trial (or run), and how normals are drawn",
-    "start": "the start attractor: high or low",
+    "start": "the start attractor's name in the landscape (the paper's: high or low)",
+    "to": "the destinations' names (every other stable orbit unless --to names some)",
 }
 
 PROBLEM = {  # to_json(EscapeProblem): both noisy records' "problem"
     "": "the escape problem: the attractors and what counts as an escape",
     "start": "the start attractor's name",
-    "attractors": "the period-1 orbits at this Omega",
-    "attractors.high": "the high-amplitude stable orbit",
-    "attractors.low": "the low-amplitude stable orbit",
-    "attractors.saddle": "the saddle orbit between them, on the basin boundary",
+    "to": "the destinations' names, in the detector's order",
+    "attractors": {"description": "every period-1 orbit at this Omega by its name in the landscape (the paper's: "
+                                  "high, low and the saddle between them)", "map": True},
     "escape_criterion": "what ends a trial",
     "escape_criterion.rule": "the rule, in words",
-    "escape_criterion.destination": "the destination attractor's name",
-    "escape_criterion.capture_center": "the capture ball's centre: the destination's section point",
-    "escape_criterion.capture_radius": "the capture ball's radius (--capture-radius, or the largest safe one)",
-    "escape_criterion.capture_check": "the ball's safety check",
+    "escape_criterion.destination": "the first destination's name",
+    "escape_criterion.capture_center": "the first destination's capture ball's centre: its section point",
+    "escape_criterion.capture_radius": "the first destination's capture ball's radius (--capture-radius, or the largest safe one)",
+    "escape_criterion.capture_check": "every ball's safety check together: safe when each is, the worst distance of any",
+    "escape_criterion.destinations": "every destination's capture ball",
+    "escape_criterion.destinations[].name": "the destination's name",
+    "escape_criterion.destinations[].capture_center": "the ball's centre: the destination's section point",
+    "escape_criterion.destinations[].capture_radius": "the ball's radius (--capture-radius, or the largest safe one, at most half the distance to any other orbit)",
+    "escape_criterion.destinations[].capture_check": "the ball's safety check",
+    "escape_criterion.destinations[].capture_radii": {"description": "several degrees of freedom: the capture set's disc radius in every (q_i, q_i') plane, by the displacement's name (capture_radius is the largest)", "map": True},
     "escape_criterion.divergence_bound": "|x| at a section crossing past which a trial has diverged",
+}
+
+LANDSCAPE = {  # to_json(Landscape): escapade.landscape's record and the problem's "landscape"
+    "": "every period-1 orbit at the model's Omega, named, with the completeness check",
+    "model": "the model and every parameter",
+    "Omega": "the forcing frequency",
+    "orbits": "the orbits, by the amplitude of the first displacement",
+    "orbits[].name": "its name: high, low, saddle for the paper's beam; a letter per beam for an array (HL: beam 1 high, beam 2 low); else stability and rank",
+    "orbits[].unstable_dimension": "Floquet multipliers outside the unit circle",
+    "orbits[].index": "sign det(I - M) of the period map's fixed point",
+    "orbits[].amplitudes": {"description": "first-harmonic amplitude of each displacement, by its name", "map": True},
+    "orbits[].section_point": "its point on the phase-0 Poincare section (the state's components, in the model's state_names order)",
+    "orbits[].monodromy": "the monodromy matrix (rows of the state dimension), from the variational equations",
+    "orbits[].floquet_multipliers": "the monodromy's eigenvalues, each [real, imaginary]",
+    "orbits[].stability": "stable, saddle (one multiplier outside the unit circle) or unstable",
+    "orbits[].floquet_type": "stable node, stable focus, saddle, flip saddle, unstable node or unstable focus",
+    "orbits[].first_harmonic_amplitude": "amplitude of the first harmonic of x over a period (the paper's a)",
+    "orbits[].max_abs_x": "max |x| over the period",
+    "orbits[].residual": "|P(X) - X| of the shooting's solution",
+    "stable": "the stable orbits' names",
+    "index_sum": "the sum of the indices: 1 when no orbit is missing",
+    "complete": "whether the index sum says the list is complete",
+    "completeness": "the check in words",
+}
+PROBLEM.update(under("landscape", LANDSCAPE))
+
+DESTINATIONS = {  # to_json(DestinationStatistics): escape_mc's "destinations"
+    "": "where the escapes went, per destination (competing risks)",
+    "[].name": "the destination's name",
+    "[].escaped": "trials whose first destination it was",
+    "[].share": {"description": "its share of all escapes (null: no escapes)", "type": ["null"]},
+    "[].share_lower": {"description": "the share's exact 95% interval, lower end (Clopper-Pearson)", "type": ["null"]},
+    "[].share_upper": {"description": "the share's exact 95% interval, upper end", "type": ["null"]},
+    "[].escape_rate": "the rate to this destination: its escapes after tail_start over the total exposure (escapes elsewhere end a trial's exposure)",
+    "[].escape_rate.rate_per_period": {"description": "escapes to it per forcing period (null: undefined)", "type": ["null"]},
+    "[].escape_rate.lower": "the 95% interval's lower end (exact Poisson)",
+    "[].escape_rate.upper": {"description": "the 95% interval's upper end (null: undefined)", "type": ["null"]},
+    "[].escape_rate.confidence": "the interval's level (0.95)",
+    "[].escape_rate.tail_start": "the period the tail starts at",
+    "[].escape_rate.events": "escapes to it after tail_start",
+    "[].escape_rate.exposure": "trial-periods at risk after tail_start",
+    "[].escape_rate.undefined": {"description": "why there is no rate; absent otherwise", "type": ["string"],
+                                 "keep": "written only when no trial is at risk after the tail's start"},
+    "[].cumulative_incidence": "the probability of having escaped there by t (Aalen-Johansen; the incidences and the survival add up to 1)",
+    "[].cumulative_incidence.time": "escape periods of any destination",
+    "[].cumulative_incidence.incidence": "the probability at each",
 }
 
 ORBIT_CSV = "the path's CSV file beside the JSON (t, x, v, u, action)"
@@ -123,7 +176,7 @@ def _fit_entry(group, what, name):
 
 DESCRIPTIONS = {
     "escape_mc_summary": {
-        "": "Monte Carlo escape trials from one periodic attractor to the other: settings, problem, statistics.",
+        "": "Monte Carlo escape trials from one periodic attractor to others: settings, problem, statistics, destinations.",
         "settings": "everything that determines the run's numbers",
         **under("settings", NOISE_SETTINGS),
         "settings.periods": "the horizon, in forcing periods",
@@ -132,6 +185,7 @@ DESCRIPTIONS = {
         "settings.tail_start": "the period from which the escape rate is fitted (--tail-start; -1 resolved to three relaxation times)",
         **under("problem", PROBLEM),
         "statistics": "the statistics of the trials' escape periods",
+        **{"destinations" + k: v for k, v in DESTINATIONS.items()},
         "statistics.trials": "trials run",
         "statistics.escaped": "trials that reached the destination's capture ball",
         "statistics.censored": "trials still running at the horizon (or where an interrupted run stopped them)",
@@ -243,7 +297,11 @@ DESCRIPTIONS = {
         "settings.threads": "threads asked for (0: all)",
         "settings.fn_hz": "natural frequency in Hz (f = Omega f_n), for --frequency-hz",
         "settings.threads_used": "threads used",
-        "settings.slice": "the plane of the grid: (x, v), any other state component 0",
+        "settings.slice": "the slice of the section the grid lies on, in words",
+        "settings.x_axis": "the coordinate along the grid's x axis (its state name)",
+        "settings.v_axis": "the coordinate along the grid's v axis (its state name)",
+        "settings.through": {"description": "the orbit whose section point the slice passes through (--through; null: none, the others 0)", "type": ["string"]},
+        "settings.base_point": "the section point a grid point's other coordinates are taken from",
         "settings.integrator": "the integrator, in words",
         "labels": "the label array beside this file",
         "labels.file": "its file name (PREFIX.npy)",
@@ -264,23 +322,15 @@ DESCRIPTIONS = {
         "axes.formula": "the grid points' formula",
         "attractors": "the stable period-1 orbits, by label",
         "attractors[].label": "the label of its basin",
-        "attractors[].name": "high or low by amplitude when there are two, else a number",
+        "attractors[].name": "high or low by amplitude when there are two, else a number; several degrees of freedom: the landscape's name (HL)",
         "attractors[].phase0_point": "its point on the phase-0 section",
         "attractors[].section_point": "its point on this section",
         "attractors[].capture_radius": "the capture ball's radius around it",
         "attractors[].capture_check": "the ball's safety check",
         "period_one_orbits": "every period-1 orbit found, stable or not",
         "legend": "the name of each label: the attractors, then diverged, then undetermined",
-        "fractions": "the share of the grid in each basin, by name",
-        "fractions.high": "the high attractor's basin",
-        "fractions.low": "the low attractor's basin",
-        "fractions.diverged": "points that ran away past the divergence bound",
-        "fractions.undetermined": "points not settled within max_periods",
-        "counts": "grid points in each basin, by name",
-        "counts.high": "the high attractor's basin",
-        "counts.low": "the low attractor's basin",
-        "counts.diverged": "points that diverged",
-        "counts.undetermined": "points not settled",
+        "fractions": {"description": "the share of the grid in each basin, by the legend's names (the attractors', then diverged: points that ran away past the divergence bound, and undetermined: points not settled within max_periods)", "map": True},
+        "counts": {"description": "grid points in each basin, by the legend's names", "map": True},
         "undetermined": "points not settled within max_periods",
         "interrupted": "Ctrl-C stopped the run",
         "seconds": "the computation's wall time",
@@ -301,6 +351,7 @@ DESCRIPTIONS = {
         "settings.tolerance": "Newton's tolerance on the orbit condition",
         "settings.special_tolerance": "the tolerance folds and period doublings are refined to",
         "settings.f_n": "natural frequency in Hz (f = Omega f_n)",
+        "settings.start": {"description": "the orbit the curve starts from, by its landscape name at the range's lower end (--start; null: the lowest-amplitude one)", "type": ["string"]},
         "points": "points on the curve (the CSV's rows)",
         "complete": "the curve reached both ends of the range",
         "cut_off": "the curve was stopped before an end (a response that bends past it)",
@@ -319,6 +370,17 @@ DESCRIPTIONS = {
         "folds[].max_abs_x": "its max |x|",
         "folds[].residual": "its shooting residual",
         "period_doublings": "the period doublings found, refined, as folds (often none)",
+        "branch_points": "the branch points: a real multiplier through +1 where the parameter goes on (a pitchfork: another branch crosses this one), bisected along the curve",
+        "branch_points[].name": "branch-point",
+        "branch_points[].kappa": "the branch point's value of the continued parameter (here an array's coupling kappa)",
+        "branch_points[].section_point": "the orbit's section point there",
+        "branch_points[].monodromy": "its monodromy matrix",
+        "branch_points[].floquet_multipliers": "its multipliers [real, imaginary]",
+        "branch_points[].stability": "its stability",
+        "branch_points[].floquet_type": "its Floquet type",
+        "branch_points[].first_harmonic_amplitude": "its first-harmonic amplitude",
+        "branch_points[].max_abs_x": "its max |x|",
+        "branch_points[].residual": "its shooting residual",
         "bistable_range": "the parameter range between the two folds (only with two folds)",
         "bistable_range.Omega": "[lower, upper] in Omega",
         "bistable_range.f_hz": "[lower, upper] in Hz",

@@ -39,11 +39,13 @@ def run_samples(build: pathlib.Path, work: pathlib.Path, python: str = sys.execu
     quiet = ["--no-progress"]
 
     # escape_mc: the paper's defaults; an undefined rate (every trial over before the tail starts);
-    # a filtered-noise model (three state components).
+    # a filtered-noise model (three state components); two beams escaping to any of three attractors.
     mc = [("defaults", ["--trials", "16", "--periods", "300"]),
           ("rate undefined", ["--sigma", "0.05", "--trials", "8", "--periods", "100", "--tail-start", "99"]),
           ("duffing_ou", ["--system", "duffing_ou", "--tau_c", "0.5", "--sigma", "0.006", "--trials", "8",
-                          "--periods", "200"])]
+                          "--periods", "200"]),
+          ("two uncoupled beams, three destinations", ["--system", "duffing_array2", "--kappa", "0", "--from", "HH",
+                                                       "--trials", "16", "--periods", "300"])]
     for i, (label, args) in enumerate(mc):
         _run(build, "escape_mc", [*args, *quiet, "--json", f"mc{i}.json", "--csv", f"mc{i}.csv"], work)
         out["escape_mc_summary"].append((label, _read(work / f"mc{i}.json")))
@@ -51,17 +53,25 @@ def run_samples(build: pathlib.Path, work: pathlib.Path, python: str = sys.execu
     # One run: no spread, so the interval's upper end and the standard errors are null.
     for i, (label, args) in enumerate([("distance score", ["--runs", "2"]),
                                        ("quasipotential score", ["--runs", "2", "--score", "quasipotential"]),
-                                       ("one run", ["--runs", "1"])]):
+                                       ("one run", ["--runs", "1"]),
+                                       ("two beams, one destination", ["--runs", "2", "--system", "duffing_array2",
+                                                                       "--kappa", "0", "--from", "HH", "--to", "LH"])]):
         _run(build, "escape_rate", ["--sigma", "0.0045", "--replicas", "50", *args, *quiet,
                                     "--json", f"rate{i}.json"], work)
         out["escape_rate_summary"].append((label, _read(work / f"rate{i}.json")))
 
     _run(build, "basins", ["--nx", "21", "--nv", "21", "--max-periods", "600", "--out-prefix", "basins"], work)
     out["basins"].append(("21 x 21", _read(work / "basins.json")))
+    _run(build, "basins", ["--system", "duffing_array2", "--axes", "x2", "v2", "--through", "LL", "--nx", "11", "--nv",
+                           "11", "--max-periods", "600", "--out-prefix", "basins2"], work)
+    out["basins"].append(("two beams, the slice (x2, v2) through LL", _read(work / "basins2.json")))
 
     for i, (label, args) in enumerate([("the paper's model", []),
                                        ("hardening", ["--beta", "0.3", "--omega-min", "0.9", "--omega-max", "1.3"]),
-                                       ("a range without folds", ["--omega-min", "0.5", "--omega-max", "0.7"])]):
+                                       ("a range without folds", ["--omega-min", "0.5", "--omega-max", "0.7"]),
+                                       ("two beams in kappa from HH, through its pitchfork",
+                                        ["--system", "duffing_array2", "--parameter", "kappa", "--lower", "0",
+                                         "--upper", "0.005", "--start", "HH"])]):
         _run(build, "frequency_response", [*args, "--json", f"fr{i}.json", "--csv", f"fr{i}.csv"], work)
         out["frequency_response"].append((label, _read(work / f"fr{i}.json")))
 

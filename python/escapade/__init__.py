@@ -13,11 +13,12 @@ from ._core import (  # noqa: F401
     F_N,
     PAPER_ANALYTIC_FIT,
     Duffing,
+    DuffingArray2,
+    DuffingArray3,
     DuffingBandpass,
     DuffingOU,
     Helmholtz,
     __version__,
-    attractors,
     continued_orbits,
     defaults,
     fit_analytic,
@@ -34,6 +35,7 @@ from ._core import (  # noqa: F401
     shoot,
 )
 from ._api import (  # noqa: F401
+    attractors,
     basins,
     continuation,
     frequency_response,
@@ -64,5 +66,5 @@ from ._results import (  # noqa: F401
 )
 
 OUTCOMES = ("escaped", "censored", "diverged")
-MODELS = (Duffing, DuffingOU, DuffingBandpass, Helmholtz)
+MODELS = (Duffing, DuffingOU, DuffingBandpass, Helmholtz, DuffingArray2, DuffingArray3)
 SCHEMES = ("euler-maruyama", "semi-implicit-euler-maruyama", "ou-strang", "baoab")

@@ -15,6 +15,13 @@ _BASINS, _CONTINUATION, _QUASIPOTENTIAL = (_core.defaults[k] for k in ("basins",
 _SWEEP, _PROTOCOL = _core.defaults["sweep"], _core.defaults["protocol"]
 
 
+def _names(to):
+    """The destinations for the C++ side: a name, or names (None or []: every other stable orbit)."""
+    if to is None:
+        return []
+    return [to] if isinstance(to, str) else [str(n) for n in to]
+
+
 def _grid(dt, steps_per_period, default_steps):
     """(dt, steps_per_period) for the C++ side: dt given, its grid; else the steps (default: the
     library's)."""
@@ -25,30 +32,33 @@ def _grid(dt, steps_per_period, default_steps):
 
 def run_ensemble(model, sigma, *, trials=_ENSEMBLE["trials"], periods=_ENSEMBLE["periods"], dt=None,
                  steps_per_period=None, scheme=_ENSEMBLE["scheme"], seed=_ENSEMBLE["seed"],
-                 threads=_ENSEMBLE["threads"], start=_ESCAPE["start"], capture_radius=_ESCAPE["capture_radius"],
+                 threads=_ENSEMBLE["threads"], start=_ESCAPE["start"], to=None, capture_radius=_ESCAPE["capture_radius"],
                  divergence_bound=_ESCAPE["divergence_bound"], first_trial=_ENSEMBLE["first_trial"],
                  tail_start=_STATISTICS["tail_start"], progress=None):
-    """Monte Carlo escape trials of the noisy model from one attractor to the other, as escape_mc.
+    """Monte Carlo escape trials of the noisy model from one attractor to others, as escape_mc.
 
     A whole number of steps per forcing period of `scheme` (see escapade.SCHEMES; the default is
     the validated large step, ou-strang at 128 steps per period; the paper's is
     scheme="euler-maruyama", dt=1e-4, dt_eff = T / round(T / dt)), Philox noise keyed by (seed, trial): trial i gives the same result on any
-    thread count. A trial has escaped at the first phase-0 section point inside the destination
-    attractor's capture ball (capture_radius 0: the largest safe one), diverged past
+    thread count. A trial has escaped at the first phase-0 section point inside a destination
+    attractor's capture ball (capture_radius 0: the largest safe one for each), diverged past
     |x| = divergence_bound, and is censored at the horizon `periods`.
 
     Parameters: model (any escapade model), sigma (noise intensity); keywords: trials, periods
-    (horizon in forcing periods), steps_per_period or dt (not both), scheme, seed, threads (0: all), start ('high' or 'low'),
-    capture_radius, divergence_bound, first_trial (the first trial's index), tail_start (period the
+    (horizon in forcing periods), steps_per_period or dt (not both), scheme, seed, threads (0: all), start (the start
+    attractor's name in escapade.landscape(model): 'high' or 'low' for the paper's model), to (a
+    destination's name or a list of them; None: every other stable orbit), capture_radius, divergence_bound, first_trial (the first trial's index), tail_start (period the
     escape rate's exponential tail starts at; -1: three relaxation times of the start attractor),
     progress (None: a bar in a notebook or when stderr is a terminal; True/False; or a callable
     progress(done, total) in trial-periods).
 
     Returns an EnsembleResult with escape_mc's JSON summary keys: settings, problem, statistics
     (trials, escaped, censored, diverged, median_escape_period, lower_quartile, upper_quartile,
-    escape_rate, survival_kaplan_meier, survival_resampled), interrupted, wall_seconds; and its
-    CSV's columns under 'trials' (trial, outcome, periods, the section point's components).
-    Raises ValueError on bad arguments or an Omega without bistability, KeyboardInterrupt on Ctrl-C
+    escape_rate, survival_kaplan_meier, survival_resampled), destinations (per destination: escaped,
+    share of the escapes with its interval, escape_rate, cumulative_incidence), interrupted,
+    wall_seconds; and its CSV's columns under 'trials' (trial, outcome, periods, destination, the
+    section point's components). Raises ValueError on bad arguments, a start or destination that is
+    no stable orbit, or an Omega with a single attractor, KeyboardInterrupt on Ctrl-C
     (its .result holds the trials done, censored where they stopped).
     """
     dt, steps_per_period = _grid(dt, steps_per_period, _ENSEMBLE["steps_per_period"])
@@ -56,16 +66,26 @@ def run_ensemble(model, sigma, *, trials=_ENSEMBLE["trials"], periods=_ENSEMBLE[
         try:
             return EnsembleResult(_core.run_ensemble(
                 model, sigma, trials=trials, periods=periods, dt=dt, steps_per_period=steps_per_period, scheme=scheme, seed=seed, threads=threads,
-                start=start, capture_radius=capture_radius, divergence_bound=divergence_bound, first_trial=first_trial,
-                tail_start=tail_start, progress=cb))
+                start=start, to=_names(to), capture_radius=capture_radius, divergence_bound=divergence_bound,
+                first_trial=first_trial, tail_start=tail_start, progress=cb))
         except KeyboardInterrupt as e:
             if isinstance(getattr(e, "result", None), dict):
                 e.result = EnsembleResult(e.result)
             raise
 
 
+def attractors(model, *, start=_ESCAPE["start"], to=None, capture_radius=_ESCAPE["capture_radius"],
+               divergence_bound=_ESCAPE["divergence_bound"]):
+    """The escape problem run_ensemble and escape_mc set up: every period-1 orbit at model.Omega by
+    name ('attractors', 'landscape'), the start attractor, the destinations (to: a name or names;
+    None: every other stable orbit) and their capture sets ('escape_criterion'). Raises ValueError
+    when start or a destination names no stable orbit (the message names the stable ones)."""
+    return _core.attractors(model, start=start, to=_names(to), capture_radius=capture_radius,
+                            divergence_bound=divergence_bound)
+
+
 def replay_trial(model, sigma, trial, *, periods=_ENSEMBLE["periods"], dt=None, steps_per_period=None,
-                 scheme=_ENSEMBLE["scheme"], seed=_ENSEMBLE["seed"], start=_ESCAPE["start"],
+                 scheme=_ENSEMBLE["scheme"], seed=_ENSEMBLE["seed"], start=_ESCAPE["start"], to=None,
                  capture_radius=_ESCAPE["capture_radius"], divergence_bound=_ESCAPE["divergence_bound"]):
     """Trial `trial` of run_ensemble(model, sigma, ..., seed) alone, bit for bit, with its section
     point after every period: a ReplayResult with outcome ('escaped', 'censored', 'diverged'),
@@ -74,16 +94,19 @@ def replay_trial(model, sigma, trial, *, periods=_ENSEMBLE["periods"], dt=None, 
     dt, steps_per_period = _grid(dt, steps_per_period, _ENSEMBLE["steps_per_period"])
     return ReplayResult(_core.replay_trial(model, sigma, trial, periods=periods, dt=dt,
                                            steps_per_period=steps_per_period, scheme=scheme, seed=seed,
-                                           start=start, capture_radius=capture_radius,
+                                           start=start, to=_names(to), capture_radius=capture_radius,
                                            divergence_bound=divergence_bound))
 
 
 def basins(model, *, nx=_BASINS["nx"], nv=_BASINS["nv"], x_min=_BASINS["x_min"], x_max=_BASINS["x_max"],
            v_min=_BASINS["v_min"], v_max=_BASINS["v_max"], phase=_BASINS["phase"], max_periods=_BASINS["max_periods"],
            steps_per_period=_BASINS["steps_per_period"], divergence_bound=_BASINS["divergence_bound"],
-           threads=_BASINS["threads"], progress=None):
-    """Basins of attraction of the noise-free model on the Poincare section at `phase` (for a
-    model with more state, the slice (x, v) with every other component 0).
+           threads=_BASINS["threads"], x_axis=None, v_axis=None, through=None, at=None, progress=None):
+    """Basins of attraction of the noise-free model on a two-dimensional slice of the Poincare
+    section at `phase`: by default (q_0, q_0'), the other components 0 for one degree of freedom and
+    through the first stable orbit's section point for several; x_axis and v_axis name the slice's
+    coordinates (the model's state_names), through names the orbit it passes through (a landscape
+    name: 'LH'), at sets single coordinates ({'x1': 0.1}).
 
     Every point of an nx x nv grid over [x_min, x_max] x [v_min, v_max] is followed (RK4, whole
     periods) until it enters a stable period-1 orbit's safe capture ball, runs past
@@ -97,7 +120,9 @@ def basins(model, *, nx=_BASINS["nx"], nv=_BASINS["nv"], x_min=_BASINS["x_min"],
     with progress_callback(progress, f"basins Omega={model.Omega:g}", "point") as cb:
         return BasinsResult(_core.basins(model, nx=nx, nv=nv, x_min=x_min, x_max=x_max, v_min=v_min, v_max=v_max,
                                          phase=phase, max_periods=max_periods, steps_per_period=steps_per_period,
-                                         divergence_bound=divergence_bound, threads=threads, progress=cb))
+                                         divergence_bound=divergence_bound, threads=threads, x_axis=x_axis or "",
+                                         v_axis=v_axis or "", through=through or "", at=dict(at or {}),
+                                         progress=cb))
 
 
 def frequency_response(model, *, omega_min=_CONTINUATION["lower"], omega_max=_CONTINUATION["upper"],
@@ -114,11 +139,14 @@ def frequency_response(model, *, omega_min=_CONTINUATION["lower"], omega_max=_CO
 
 
 def continuation(model, parameter, lower, upper, *, max_step=_CONTINUATION["max_step"],
-                 steps_per_period=_CONTINUATION["steps_per_period"]):
-    """The period-1 orbits continued in any continuable parameter (F, beta, eta, ...) over
-    [lower, upper], as frequency_response gives them in Omega."""
+                 steps_per_period=_CONTINUATION["steps_per_period"], start=None):
+    """The period-1 orbits continued in any continuable parameter (F, beta, eta, an array's kappa,
+    ...) over [lower, upper], as frequency_response gives them in Omega; from the orbit named
+    `start` in escapade.landscape at `lower` (None: the lowest-amplitude one). Special points:
+    'folds', 'period_doublings' and 'branch_points' (a real multiplier through +1 where the
+    parameter goes on: a pitchfork, another branch of orbits crossing this one)."""
     return FrequencyResponseResult(_core.continuation(model, parameter, lower, upper, max_step=max_step,
-                                                      steps_per_period=steps_per_period))
+                                                      steps_per_period=steps_per_period, start=start or ""))
 
 
 def quasipotential(model, direction="high_to_low", *, method=_QUASIPOTENTIAL["method"],

@@ -456,29 +456,364 @@ class Helmholtz:
         """
         forcing period 2 pi / Omega
         """
+class DuffingArray2:
+    """
+    x_i'' + (eta + delta x_i^2) x_i' + (alpha + detune_i) x_i + beta x_i^3 + gamma x_i^5 + kappa sum_{j~i} (x_i - x_j) = F cos(Omega t) + sigma (sqrt(1 - common) xi_i + sqrt(common) xi_0), beams i = 1..N in a chain (ring = 1: a ring)
+    
+    Parameters (keywords):
+      eta: linear damping
+      alpha: linear stiffness (negative: double well)
+      beta: cubic stiffness (negative: softening)
+      F: forcing amplitude
+      Omega: forcing frequency (nondimensional; 0.9 is 18 Hz for f_n = 20 Hz)
+      gamma: quintic stiffness
+      delta: nonlinear damping: the damping force is (eta + delta x^2) x'
+      kappa: coupling spring between neighbouring beams
+      ring: 1: a ring (the last beam coupled to the first), 0: a chain
+      common: share of each beam's noise variance common to all beams (0 .. 1)
+      detune1: beam 1's stiffness mistuning
+      detune2: beam 2's stiffness mistuning
+    """
+    __hash__: typing.ClassVar[None] = None  # type: ignore[assignment]
+    dim: typing.ClassVar[int] = 4
+    kind: typing.ClassVar[str] = 'duffing_array2'
+    parameters: typing.ClassVar[list] = ['eta', 'alpha', 'beta', 'F', 'Omega', 'gamma', 'delta', 'kappa', 'ring', 'common', 'detune1', 'detune2']
+    state_names: typing.ClassVar[list] = ['x1', 'x2', 'v1', 'v2']
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    @typing.overload
+    def __init__(self, parameters: dict) -> None:
+        """
+        The model from a dict of its parameters (a record's 'model', its 'kind' included; how a pickle
+        rebuilds it); the rest keep their defaults.
+        """
+    @typing.overload
+    def __init__(self, **kwargs) -> None:
+        """
+        The model with the given parameters (keywords; the rest keep their defaults).
+        """
+    def __reduce__(self) -> tuple[type, tuple[typing.Any]]:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def drift(self, t: typing.SupportsFloat | typing.SupportsIndex, state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        f(t, X), the noise-free vector field: the model's one force law, as the library evaluates it
+        (for an integrator of one's own: scipy's solve_ivp(model.drift, ...)).
+        """
+    def replace(self, **kwargs) -> DuffingArray2:
+        """
+        A copy with the given parameters changed.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        {'kind': ..., every parameter}
+        """
+    @property
+    def F(self) -> float:
+        """
+        forcing amplitude
+        """
+    @F.setter
+    def F(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def Omega(self) -> float:
+        """
+        forcing frequency (nondimensional; 0.9 is 18 Hz for f_n = 20 Hz)
+        """
+    @Omega.setter
+    def Omega(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def alpha(self) -> float:
+        """
+        linear stiffness (negative: double well)
+        """
+    @alpha.setter
+    def alpha(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def beta(self) -> float:
+        """
+        cubic stiffness (negative: softening)
+        """
+    @beta.setter
+    def beta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def common(self) -> float:
+        """
+        share of each beam's noise variance common to all beams (0 .. 1)
+        """
+    @common.setter
+    def common(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def delta(self) -> float:
+        """
+        nonlinear damping: the damping force is (eta + delta x^2) x'
+        """
+    @delta.setter
+    def delta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detune1(self) -> float:
+        """
+        beam 1's stiffness mistuning
+        """
+    @detune1.setter
+    def detune1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detune2(self) -> float:
+        """
+        beam 2's stiffness mistuning
+        """
+    @detune2.setter
+    def detune2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def eta(self) -> float:
+        """
+        linear damping
+        """
+    @eta.setter
+    def eta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gamma(self) -> float:
+        """
+        quintic stiffness
+        """
+    @gamma.setter
+    def gamma(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kappa(self) -> float:
+        """
+        coupling spring between neighbouring beams
+        """
+    @kappa.setter
+    def kappa(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def period(self) -> float:
+        """
+        forcing period 2 pi / Omega
+        """
+    @property
+    def ring(self) -> float:
+        """
+        1: a ring (the last beam coupled to the first), 0: a chain
+        """
+    @ring.setter
+    def ring(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DuffingArray3:
+    """
+    x_i'' + (eta + delta x_i^2) x_i' + (alpha + detune_i) x_i + beta x_i^3 + gamma x_i^5 + kappa sum_{j~i} (x_i - x_j) = F cos(Omega t) + sigma (sqrt(1 - common) xi_i + sqrt(common) xi_0), beams i = 1..N in a chain (ring = 1: a ring)
+    
+    Parameters (keywords):
+      eta: linear damping
+      alpha: linear stiffness (negative: double well)
+      beta: cubic stiffness (negative: softening)
+      F: forcing amplitude
+      Omega: forcing frequency (nondimensional; 0.9 is 18 Hz for f_n = 20 Hz)
+      gamma: quintic stiffness
+      delta: nonlinear damping: the damping force is (eta + delta x^2) x'
+      kappa: coupling spring between neighbouring beams
+      ring: 1: a ring (the last beam coupled to the first), 0: a chain
+      common: share of each beam's noise variance common to all beams (0 .. 1)
+      detune1: beam 1's stiffness mistuning
+      detune2: beam 2's stiffness mistuning
+      detune3: beam 3's stiffness mistuning
+    """
+    __hash__: typing.ClassVar[None] = None  # type: ignore[assignment]
+    dim: typing.ClassVar[int] = 6
+    kind: typing.ClassVar[str] = 'duffing_array3'
+    parameters: typing.ClassVar[list] = ['eta', 'alpha', 'beta', 'F', 'Omega', 'gamma', 'delta', 'kappa', 'ring', 'common', 'detune1', 'detune2', 'detune3']
+    state_names: typing.ClassVar[list] = ['x1', 'x2', 'x3', 'v1', 'v2', 'v3']
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    @typing.overload
+    def __init__(self, parameters: dict) -> None:
+        """
+        The model from a dict of its parameters (a record's 'model', its 'kind' included; how a pickle
+        rebuilds it); the rest keep their defaults.
+        """
+    @typing.overload
+    def __init__(self, **kwargs) -> None:
+        """
+        The model with the given parameters (keywords; the rest keep their defaults).
+        """
+    def __reduce__(self) -> tuple[type, tuple[typing.Any]]:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def drift(self, t: typing.SupportsFloat | typing.SupportsIndex, state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        f(t, X), the noise-free vector field: the model's one force law, as the library evaluates it
+        (for an integrator of one's own: scipy's solve_ivp(model.drift, ...)).
+        """
+    def replace(self, **kwargs) -> DuffingArray3:
+        """
+        A copy with the given parameters changed.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        {'kind': ..., every parameter}
+        """
+    @property
+    def F(self) -> float:
+        """
+        forcing amplitude
+        """
+    @F.setter
+    def F(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def Omega(self) -> float:
+        """
+        forcing frequency (nondimensional; 0.9 is 18 Hz for f_n = 20 Hz)
+        """
+    @Omega.setter
+    def Omega(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def alpha(self) -> float:
+        """
+        linear stiffness (negative: double well)
+        """
+    @alpha.setter
+    def alpha(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def beta(self) -> float:
+        """
+        cubic stiffness (negative: softening)
+        """
+    @beta.setter
+    def beta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def common(self) -> float:
+        """
+        share of each beam's noise variance common to all beams (0 .. 1)
+        """
+    @common.setter
+    def common(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def delta(self) -> float:
+        """
+        nonlinear damping: the damping force is (eta + delta x^2) x'
+        """
+    @delta.setter
+    def delta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detune1(self) -> float:
+        """
+        beam 1's stiffness mistuning
+        """
+    @detune1.setter
+    def detune1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detune2(self) -> float:
+        """
+        beam 2's stiffness mistuning
+        """
+    @detune2.setter
+    def detune2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def detune3(self) -> float:
+        """
+        beam 3's stiffness mistuning
+        """
+    @detune3.setter
+    def detune3(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def eta(self) -> float:
+        """
+        linear damping
+        """
+    @eta.setter
+    def eta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gamma(self) -> float:
+        """
+        quintic stiffness
+        """
+    @gamma.setter
+    def gamma(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kappa(self) -> float:
+        """
+        coupling spring between neighbouring beams
+        """
+    @kappa.setter
+    def kappa(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def period(self) -> float:
+        """
+        forcing period 2 pi / Omega
+        """
+    @property
+    def ring(self) -> float:
+        """
+        1: a ring (the last beam coupled to the first), 0: a chain
+        """
+    @ring.setter
+    def ring(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 @typing.overload
-def attractors(model: Duffing, *, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
+def attractors(model: Duffing, *, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
     """
-    The high and low attractors, the saddle, and the destination's capture ball: escape_mc's 'problem'
-    {start, attractors {high, low, saddle}, escape_criterion}; ValueError without bistability.
-    """
-@typing.overload
-def attractors(model: DuffingOU, *, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
-    """
-    The high and low attractors, the saddle, and the destination's capture ball: escape_mc's 'problem'
-    {start, attractors {high, low, saddle}, escape_criterion}; ValueError without bistability.
+    The escape problem: every orbit at Omega by name, the start attractor, the destinations and their
+    capture balls: escape_mc's 'problem' {start, to, attractors {<name>: orbit}, landscape,
+    escape_criterion}; ValueError when start or a destination names no stable orbit.
     """
 @typing.overload
-def attractors(model: DuffingBandpass, *, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
+def attractors(model: DuffingOU, *, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
     """
-    The high and low attractors, the saddle, and the destination's capture ball: escape_mc's 'problem'
-    {start, attractors {high, low, saddle}, escape_criterion}; ValueError without bistability.
+    The escape problem: every orbit at Omega by name, the start attractor, the destinations and their
+    capture balls: escape_mc's 'problem' {start, to, attractors {<name>: orbit}, landscape,
+    escape_criterion}; ValueError when start or a destination names no stable orbit.
     """
 @typing.overload
-def attractors(model: Helmholtz, *, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
+def attractors(model: DuffingBandpass, *, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
     """
-    The high and low attractors, the saddle, and the destination's capture ball: escape_mc's 'problem'
-    {start, attractors {high, low, saddle}, escape_criterion}; ValueError without bistability.
+    The escape problem: every orbit at Omega by name, the start attractor, the destinations and their
+    capture balls: escape_mc's 'problem' {start, to, attractors {<name>: orbit}, landscape,
+    escape_criterion}; ValueError when start or a destination names no stable orbit.
+    """
+@typing.overload
+def attractors(model: Helmholtz, *, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
+    """
+    The escape problem: every orbit at Omega by name, the start attractor, the destinations and their
+    capture balls: escape_mc's 'problem' {start, to, attractors {<name>: orbit}, landscape,
+    escape_criterion}; ValueError when start or a destination names no stable orbit.
+    """
+@typing.overload
+def attractors(model: DuffingArray2, *, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
+    """
+    The escape problem: every orbit at Omega by name, the start attractor, the destinations and their
+    capture balls: escape_mc's 'problem' {start, to, attractors {<name>: orbit}, landscape,
+    escape_criterion}; ValueError when start or a destination names no stable orbit.
+    """
+@typing.overload
+def attractors(model: DuffingArray3, *, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
+    """
+    The escape problem: every orbit at Omega by name, the start attractor, the destinations and their
+    capture balls: escape_mc's 'problem' {start, to, attractors {<name>: orbit}, landscape,
+    escape_criterion}; ValueError when start or a destination names no stable orbit.
     """
 def barrier_fit(sigma: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], rate: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, rate_low: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] | None = None, rate_high: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] | None = None, events: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] | None = None, confidence: typing.SupportsFloat | typing.SupportsIndex = 0.95) -> typing.Any:
     """
@@ -489,64 +824,118 @@ def barrier_fit(sigma: collections.abc.Sequence[typing.SupportsFloat | typing.Su
     standard_error, confidence, log_prefactor, chi_square, dof, sigma_window, fit}.
     """
 @typing.overload
-def basins(model: Duffing, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None) -> dict:
+def basins(model: Duffing, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, x_axis: str = '', v_axis: str = '', through: str = '', at: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex] = {}, progress: typing.Any = None) -> dict:
     """
     Basins of attraction on the section at `phase`: the basins command's JSON {version, model, settings,
     axes, attractors, period_one_orbits, legend, fractions, counts, undetermined, interrupted, seconds}
     with labels (nv x nx uint8, labels[i, j] for (x[j], v[i]): one label per stable orbit (see
     'legend'), then diverged, then undetermined), x and v as numpy arrays. Releases the GIL;
-    progress(done, total) counts decided grid points; Ctrl-C stops the run.
+    progress(done, total) counts decided grid points; Ctrl-C stops the run. The slice: x_axis and
+    v_axis name its coordinates (default q_0, q_0'), through names the orbit whose section point
+    it passes through (default: none, others 0; several beams: the first stable orbit), at sets
+    single coordinates {name: value}.
     """
 @typing.overload
-def basins(model: DuffingOU, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None) -> dict:
+def basins(model: DuffingOU, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, x_axis: str = '', v_axis: str = '', through: str = '', at: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex] = {}, progress: typing.Any = None) -> dict:
     """
     Basins of attraction on the section at `phase`: the basins command's JSON {version, model, settings,
     axes, attractors, period_one_orbits, legend, fractions, counts, undetermined, interrupted, seconds}
     with labels (nv x nx uint8, labels[i, j] for (x[j], v[i]): one label per stable orbit (see
     'legend'), then diverged, then undetermined), x and v as numpy arrays. Releases the GIL;
-    progress(done, total) counts decided grid points; Ctrl-C stops the run.
+    progress(done, total) counts decided grid points; Ctrl-C stops the run. The slice: x_axis and
+    v_axis name its coordinates (default q_0, q_0'), through names the orbit whose section point
+    it passes through (default: none, others 0; several beams: the first stable orbit), at sets
+    single coordinates {name: value}.
     """
 @typing.overload
-def basins(model: DuffingBandpass, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None) -> dict:
+def basins(model: DuffingBandpass, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, x_axis: str = '', v_axis: str = '', through: str = '', at: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex] = {}, progress: typing.Any = None) -> dict:
     """
     Basins of attraction on the section at `phase`: the basins command's JSON {version, model, settings,
     axes, attractors, period_one_orbits, legend, fractions, counts, undetermined, interrupted, seconds}
     with labels (nv x nx uint8, labels[i, j] for (x[j], v[i]): one label per stable orbit (see
     'legend'), then diverged, then undetermined), x and v as numpy arrays. Releases the GIL;
-    progress(done, total) counts decided grid points; Ctrl-C stops the run.
+    progress(done, total) counts decided grid points; Ctrl-C stops the run. The slice: x_axis and
+    v_axis name its coordinates (default q_0, q_0'), through names the orbit whose section point
+    it passes through (default: none, others 0; several beams: the first stable orbit), at sets
+    single coordinates {name: value}.
     """
 @typing.overload
-def basins(model: Helmholtz, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, progress: typing.Any = None) -> dict:
+def basins(model: Helmholtz, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, x_axis: str = '', v_axis: str = '', through: str = '', at: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex] = {}, progress: typing.Any = None) -> dict:
     """
     Basins of attraction on the section at `phase`: the basins command's JSON {version, model, settings,
     axes, attractors, period_one_orbits, legend, fractions, counts, undetermined, interrupted, seconds}
     with labels (nv x nx uint8, labels[i, j] for (x[j], v[i]): one label per stable orbit (see
     'legend'), then diverged, then undetermined), x and v as numpy arrays. Releases the GIL;
-    progress(done, total) counts decided grid points; Ctrl-C stops the run.
+    progress(done, total) counts decided grid points; Ctrl-C stops the run. The slice: x_axis and
+    v_axis name its coordinates (default q_0, q_0'), through names the orbit whose section point
+    it passes through (default: none, others 0; several beams: the first stable orbit), at sets
+    single coordinates {name: value}.
     """
 @typing.overload
-def continuation(model: Duffing, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024) -> dict:
+def basins(model: DuffingArray2, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, x_axis: str = '', v_axis: str = '', through: str = '', at: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex] = {}, progress: typing.Any = None) -> dict:
     """
-    The period-1 orbits continued in any continuable parameter (F, beta, ...) over [lower, upper], as
-    frequency_response gives them for Omega.
-    """
-@typing.overload
-def continuation(model: DuffingOU, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024) -> dict:
-    """
-    The period-1 orbits continued in any continuable parameter (F, beta, ...) over [lower, upper], as
-    frequency_response gives them for Omega.
-    """
-@typing.overload
-def continuation(model: DuffingBandpass, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024) -> dict:
-    """
-    The period-1 orbits continued in any continuable parameter (F, beta, ...) over [lower, upper], as
-    frequency_response gives them for Omega.
+    Basins of attraction on the section at `phase`: the basins command's JSON {version, model, settings,
+    axes, attractors, period_one_orbits, legend, fractions, counts, undetermined, interrupted, seconds}
+    with labels (nv x nx uint8, labels[i, j] for (x[j], v[i]): one label per stable orbit (see
+    'legend'), then diverged, then undetermined), x and v as numpy arrays. Releases the GIL;
+    progress(done, total) counts decided grid points; Ctrl-C stops the run. The slice: x_axis and
+    v_axis name its coordinates (default q_0, q_0'), through names the orbit whose section point
+    it passes through (default: none, others 0; several beams: the first stable orbit), at sets
+    single coordinates {name: value}.
     """
 @typing.overload
-def continuation(model: Helmholtz, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024) -> dict:
+def basins(model: DuffingArray3, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, x_axis: str = '', v_axis: str = '', through: str = '', at: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex] = {}, progress: typing.Any = None) -> dict:
     """
-    The period-1 orbits continued in any continuable parameter (F, beta, ...) over [lower, upper], as
-    frequency_response gives them for Omega.
+    Basins of attraction on the section at `phase`: the basins command's JSON {version, model, settings,
+    axes, attractors, period_one_orbits, legend, fractions, counts, undetermined, interrupted, seconds}
+    with labels (nv x nx uint8, labels[i, j] for (x[j], v[i]): one label per stable orbit (see
+    'legend'), then diverged, then undetermined), x and v as numpy arrays. Releases the GIL;
+    progress(done, total) counts decided grid points; Ctrl-C stops the run. The slice: x_axis and
+    v_axis name its coordinates (default q_0, q_0'), through names the orbit whose section point
+    it passes through (default: none, others 0; several beams: the first stable orbit), at sets
+    single coordinates {name: value}.
+    """
+@typing.overload
+def continuation(model: Duffing, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024, start: str = '') -> dict:
+    """
+    The period-1 orbits continued in any continuable parameter (F, beta, kappa, ...) over [lower, upper],
+    as frequency_response gives them for Omega, from the orbit named `start` in the landscape at
+    `lower` ("": the lowest); special points under folds, period_doublings and branch_points.
+    """
+@typing.overload
+def continuation(model: DuffingOU, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024, start: str = '') -> dict:
+    """
+    The period-1 orbits continued in any continuable parameter (F, beta, kappa, ...) over [lower, upper],
+    as frequency_response gives them for Omega, from the orbit named `start` in the landscape at
+    `lower` ("": the lowest); special points under folds, period_doublings and branch_points.
+    """
+@typing.overload
+def continuation(model: DuffingBandpass, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024, start: str = '') -> dict:
+    """
+    The period-1 orbits continued in any continuable parameter (F, beta, kappa, ...) over [lower, upper],
+    as frequency_response gives them for Omega, from the orbit named `start` in the landscape at
+    `lower` ("": the lowest); special points under folds, period_doublings and branch_points.
+    """
+@typing.overload
+def continuation(model: Helmholtz, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024, start: str = '') -> dict:
+    """
+    The period-1 orbits continued in any continuable parameter (F, beta, kappa, ...) over [lower, upper],
+    as frequency_response gives them for Omega, from the orbit named `start` in the landscape at
+    `lower` ("": the lowest); special points under folds, period_doublings and branch_points.
+    """
+@typing.overload
+def continuation(model: DuffingArray2, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024, start: str = '') -> dict:
+    """
+    The period-1 orbits continued in any continuable parameter (F, beta, kappa, ...) over [lower, upper],
+    as frequency_response gives them for Omega, from the orbit named `start` in the landscape at
+    `lower` ("": the lowest); special points under folds, period_doublings and branch_points.
+    """
+@typing.overload
+def continuation(model: DuffingArray3, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024, start: str = '') -> dict:
+    """
+    The period-1 orbits continued in any continuable parameter (F, beta, kappa, ...) over [lower, upper],
+    as frequency_response gives them for Omega, from the orbit named `start` in the landscape at
+    `lower` ("": the lowest); special points under folds, period_doublings and branch_points.
     """
 @typing.overload
 def continued_orbits(model: Duffing) -> list:
@@ -565,6 +954,16 @@ def continued_orbits(model: DuffingBandpass) -> list:
     """
 @typing.overload
 def continued_orbits(model: Helmholtz) -> list:
+    """
+    Every period-1 orbit at model.Omega, located on the continued curve (robust near folds).
+    """
+@typing.overload
+def continued_orbits(model: DuffingArray2) -> list:
+    """
+    Every period-1 orbit at model.Omega, located on the continued curve (robust near folds).
+    """
+@typing.overload
+def continued_orbits(model: DuffingArray3) -> list:
     """
     Every period-1 orbit at model.Omega, located on the continued curve (robust near folds).
     """
@@ -620,6 +1019,22 @@ def frequency_response(model: Helmholtz, *, omega_min: typing.SupportsFloat | ty
     bistable_range]} and its CSV's columns under 'curve' {Omega, f_hz, <state>0, amplitude, max_abs_x,
     mu<k>_re, mu<k>_im, stability, floquet_type, branch}.
     """
+@typing.overload
+def frequency_response(model: DuffingArray2, *, omega_min: typing.SupportsFloat | typing.SupportsIndex = 0.75, omega_max: typing.SupportsFloat | typing.SupportsIndex = 1.05, f_n: typing.SupportsFloat | typing.SupportsIndex = 20.0, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024) -> dict:
+    """
+    The period-1 frequency response by pseudo-arclength continuation in Omega: frequency_response's JSON
+    {version, model, method, settings, points, complete, period_map_evaluations, folds, period_doublings[,
+    bistable_range]} and its CSV's columns under 'curve' {Omega, f_hz, <state>0, amplitude, max_abs_x,
+    mu<k>_re, mu<k>_im, stability, floquet_type, branch}.
+    """
+@typing.overload
+def frequency_response(model: DuffingArray3, *, omega_min: typing.SupportsFloat | typing.SupportsIndex = 0.75, omega_max: typing.SupportsFloat | typing.SupportsIndex = 1.05, f_n: typing.SupportsFloat | typing.SupportsIndex = 20.0, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024) -> dict:
+    """
+    The period-1 frequency response by pseudo-arclength continuation in Omega: frequency_response's JSON
+    {version, model, method, settings, points, complete, period_map_evaluations, folds, period_doublings[,
+    bistable_range]} and its CSV's columns under 'curve' {Omega, f_hz, <state>0, amplitude, max_abs_x,
+    mu<k>_re, mu<k>_im, stability, floquet_type, branch}.
+    """
 def harmonic_balance_curve(model: Duffing, *, points: typing.SupportsInt | typing.SupportsIndex = 2000) -> typing.Any:
     """
     Single-term harmonic balance keeping the full alpha - Omega^2 term (the cubic oscillator): {amplitude,
@@ -658,6 +1073,24 @@ def landscape(model: DuffingBandpass, *, steps_per_period: typing.SupportsInt | 
     """
 @typing.overload
 def landscape(model: Helmholtz, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    The model's landscape at model.Omega: every period-1 orbit shooting finds, stable or not, each as
+    periodic_orbits gives it with its 'name' (the paper's high, low and saddle; an array's HL: beam 1 high,
+    beam 2 low), 'unstable_dimension', 'index' (sign det(I - M)) and 'amplitudes' per displacement;
+    'stable' (their names), 'index_sum' and 'complete' (the indices sum to 1 when no orbit is missing)
+    with 'completeness', the check in words.
+    """
+@typing.overload
+def landscape(model: DuffingArray2, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    The model's landscape at model.Omega: every period-1 orbit shooting finds, stable or not, each as
+    periodic_orbits gives it with its 'name' (the paper's high, low and saddle; an array's HL: beam 1 high,
+    beam 2 low), 'unstable_dimension', 'index' (sign det(I - M)) and 'amplitudes' per displacement;
+    'stable' (their names), 'index_sum' and 'complete' (the indices sum to 1 when no orbit is missing)
+    with 'completeness', the check in words.
+    """
+@typing.overload
+def landscape(model: DuffingArray3, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
     """
     The model's landscape at model.Omega: every period-1 orbit shooting finds, stable or not, each as
     periodic_orbits gives it with its 'name' (the paper's high, low and saddle; an array's HL: beam 1 high,
@@ -713,6 +1146,20 @@ def periodic_orbits(model: Helmholtz, *, steps_per_period: typing.SupportsInt | 
     first_harmonic_amplitude, max_abs_x, residual}.
     """
 @typing.overload
+def periodic_orbits(model: DuffingArray2, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> list:
+    """
+    All period-1 orbits found by shooting from the model's guesses, sorted by amplitude. An orbit:
+    {section_point, monodromy, stability, floquet_type, floquet_multipliers (dim x 2: real, imaginary),
+    first_harmonic_amplitude, max_abs_x, residual}.
+    """
+@typing.overload
+def periodic_orbits(model: DuffingArray3, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> list:
+    """
+    All period-1 orbits found by shooting from the model's guesses, sorted by amplitude. An orbit:
+    {section_point, monodromy, stability, floquet_type, floquet_multipliers (dim x 2: real, imaginary),
+    first_harmonic_amplitude, max_abs_x, residual}.
+    """
+@typing.overload
 def quasipotential(model: Duffing, direction: str = 'high_to_low', *, method: str = 'both', steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, launch_level: typing.SupportsFloat | typing.SupportsIndex = 1e-08, grid: typing.SupportsInt | typing.SupportsIndex = 256, progress: typing.Any = None) -> dict:
     """
     The quasipotential barrier U from the start attractor ('high_to_low': the high one) to the saddle
@@ -757,6 +1204,28 @@ def quasipotential(model: Helmholtz, direction: str = 'high_to_low', *, method: 
     ValueError when the model is not bistable there or not two-dimensional.
     """
 @typing.overload
+def quasipotential(model: DuffingArray2, direction: str = 'high_to_low', *, method: str = 'both', steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, launch_level: typing.SupportsFloat | typing.SupportsIndex = 1e-08, grid: typing.SupportsInt | typing.SupportsIndex = 256, progress: typing.Any = None) -> dict:
+    """
+    The quasipotential barrier U from the start attractor ('high_to_low': the high one) to the saddle
+    orbit at model.Omega, in the convention dv = f dt + sigma dW, S = 1/2 int (v' - f)^2 dt,
+    rate ~ C exp(-U / sigma^2): the quasipotential command's record of one direction {direction, Omega,
+    barrier, start, destination, saddle, shooting, direct, relative_difference}, its settings, and the
+    paths {shooting, direct} (each {t, x, v, u, action}). method 'shooting' is the action plot, 'direct' the minimisation
+    of the x-only action over a growing horizon, 'both' runs both and 'barrier' is the lower.
+    ValueError when the model is not bistable there or not two-dimensional.
+    """
+@typing.overload
+def quasipotential(model: DuffingArray3, direction: str = 'high_to_low', *, method: str = 'both', steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, launch_level: typing.SupportsFloat | typing.SupportsIndex = 1e-08, grid: typing.SupportsInt | typing.SupportsIndex = 256, progress: typing.Any = None) -> dict:
+    """
+    The quasipotential barrier U from the start attractor ('high_to_low': the high one) to the saddle
+    orbit at model.Omega, in the convention dv = f dt + sigma dW, S = 1/2 int (v' - f)^2 dt,
+    rate ~ C exp(-U / sigma^2): the quasipotential command's record of one direction {direction, Omega,
+    barrier, start, destination, saddle, shooting, direct, relative_difference}, its settings, and the
+    paths {shooting, direct} (each {t, x, v, u, action}). method 'shooting' is the action plot, 'direct' the minimisation
+    of the x-only action over a growing horizon, 'both' runs both and 'barrier' is the lower.
+    ValueError when the model is not bistable there or not two-dimensional.
+    """
+@typing.overload
 def quasipotential_curve(model: Duffing, *, count: typing.SupportsInt | typing.SupportsIndex = 20, method: str = 'direct', progress: typing.Any = None) -> typing.Any:
     """
     Both barriers at `count` frequencies inside the bistable range (between the continuation's jump-down
@@ -789,7 +1258,23 @@ def quasipotential_curve(model: Helmholtz, *, count: typing.SupportsInt | typing
     count) counts finished frequencies; Ctrl-C stops the run.
     """
 @typing.overload
-def rare_event_rate(model: Duffing, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
+def quasipotential_curve(model: DuffingArray2, *, count: typing.SupportsInt | typing.SupportsIndex = 20, method: str = 'direct', progress: typing.Any = None) -> typing.Any:
+    """
+    Both barriers at `count` frequencies inside the bistable range (between the continuation's jump-down
+    and jump-up folds, ends excluded), by one method: 'direct' (the default, and the robust one) or
+    'shooting': {Omega, high_to_low, low_to_high, jump_down, jump_up, method, seconds}. progress(done,
+    count) counts finished frequencies; Ctrl-C stops the run.
+    """
+@typing.overload
+def quasipotential_curve(model: DuffingArray3, *, count: typing.SupportsInt | typing.SupportsIndex = 20, method: str = 'direct', progress: typing.Any = None) -> typing.Any:
+    """
+    Both barriers at `count` frequencies inside the bistable range (between the continuation's jump-down
+    and jump-up folds, ends excluded), by one method: 'direct' (the default, and the robust one) or
+    'shooting': {Omega, high_to_low, low_to_high, jump_down, jump_up, method, seconds}. progress(done,
+    count) counts finished frequencies; Ctrl-C stops the run.
+    """
+@typing.overload
+def rare_event_rate(model: Duffing, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
     """
     Escape rate by adaptive multilevel splitting: escape_rate's summary. Releases the GIL; progress(done,
     total) counts runs; Ctrl-C raises KeyboardInterrupt carrying the finished runs' summary as its .result.
@@ -803,7 +1288,7 @@ def rare_event_rate(model: Duffing, sigma: typing.SupportsFloat | typing.Support
     interrupted, wall_seconds.
     """
 @typing.overload
-def rare_event_rate(model: DuffingOU, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
+def rare_event_rate(model: DuffingOU, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
     """
     Escape rate by adaptive multilevel splitting: escape_rate's summary. Releases the GIL; progress(done,
     total) counts runs; Ctrl-C raises KeyboardInterrupt carrying the finished runs' summary as its .result.
@@ -817,7 +1302,7 @@ def rare_event_rate(model: DuffingOU, sigma: typing.SupportsFloat | typing.Suppo
     interrupted, wall_seconds.
     """
 @typing.overload
-def rare_event_rate(model: DuffingBandpass, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
+def rare_event_rate(model: DuffingBandpass, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
     """
     Escape rate by adaptive multilevel splitting: escape_rate's summary. Releases the GIL; progress(done,
     total) counts runs; Ctrl-C raises KeyboardInterrupt carrying the finished runs' summary as its .result.
@@ -831,7 +1316,35 @@ def rare_event_rate(model: DuffingBandpass, sigma: typing.SupportsFloat | typing
     interrupted, wall_seconds.
     """
 @typing.overload
-def rare_event_rate(model: Helmholtz, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
+def rare_event_rate(model: Helmholtz, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
+    """
+    Escape rate by adaptive multilevel splitting: escape_rate's summary. Releases the GIL; progress(done,
+    total) counts runs; Ctrl-C raises KeyboardInterrupt carrying the finished runs' summary as its .result.
+    
+    Keys: settings {version, method, model, period, sigma, scheme, dt_requested,
+    steps_per_period_requested, dt_eff, steps_per_period, seed, rng, start, score, start_level, replicas,
+    kill, runs, first_run, burn_in, max_iterations, max_steps}, problem, start_set {rule, covariance,
+    covariance_source, saddle_quasipotential}, rate {rate_per_period, value, standard_error, lower, upper,
+    confidence, runs}, probability, excursion_rate (each {value, standard_error, lower, upper, confidence,
+    runs}), iterations, trajectories, steps, steps_integrated, runs (the finished ones, one record each),
+    interrupted, wall_seconds.
+    """
+@typing.overload
+def rare_event_rate(model: DuffingArray2, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
+    """
+    Escape rate by adaptive multilevel splitting: escape_rate's summary. Releases the GIL; progress(done,
+    total) counts runs; Ctrl-C raises KeyboardInterrupt carrying the finished runs' summary as its .result.
+    
+    Keys: settings {version, method, model, period, sigma, scheme, dt_requested,
+    steps_per_period_requested, dt_eff, steps_per_period, seed, rng, start, score, start_level, replicas,
+    kill, runs, first_run, burn_in, max_iterations, max_steps}, problem, start_set {rule, covariance,
+    covariance_source, saddle_quasipotential}, rate {rate_per_period, value, standard_error, lower, upper,
+    confidence, runs}, probability, excursion_rate (each {value, standard_error, lower, upper, confidence,
+    runs}), iterations, trajectories, steps, steps_integrated, runs (the finished ones, one record each),
+    interrupted, wall_seconds.
+    """
+@typing.overload
+def rare_event_rate(model: DuffingArray3, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
     """
     Escape rate by adaptive multilevel splitting: escape_rate's summary. Releases the GIL; progress(done,
     total) counts runs; Ctrl-C raises KeyboardInterrupt carrying the finished runs' summary as its .result.
@@ -853,96 +1366,160 @@ def read_sweep(path: str, *, f_n: typing.SupportsFloat | typing.SupportsIndex = 
     --frequency-unit.
     """
 @typing.overload
-def replay_trial(model: Duffing, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
+def replay_trial(model: Duffing, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
     """
     One trial alone, bit for bit as in run_ensemble, with its section point after every period:
     {trial, outcome, periods, section_points (periods x dim), state_names}.
     """
 @typing.overload
-def replay_trial(model: DuffingOU, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
+def replay_trial(model: DuffingOU, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
     """
     One trial alone, bit for bit as in run_ensemble, with its section point after every period:
     {trial, outcome, periods, section_points (periods x dim), state_names}.
     """
 @typing.overload
-def replay_trial(model: DuffingBandpass, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
+def replay_trial(model: DuffingBandpass, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
     """
     One trial alone, bit for bit as in run_ensemble, with its section point after every period:
     {trial, outcome, periods, section_points (periods x dim), state_names}.
     """
 @typing.overload
-def replay_trial(model: Helmholtz, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
+def replay_trial(model: Helmholtz, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
     """
     One trial alone, bit for bit as in run_ensemble, with its section point after every period:
     {trial, outcome, periods, section_points (periods x dim), state_names}.
     """
 @typing.overload
-def run_ensemble(model: Duffing, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
+def replay_trial(model: DuffingArray2, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
+    """
+    One trial alone, bit for bit as in run_ensemble, with its section point after every period:
+    {trial, outcome, periods, section_points (periods x dim), state_names}.
+    """
+@typing.overload
+def replay_trial(model: DuffingArray3, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
+    """
+    One trial alone, bit for bit as in run_ensemble, with its section point after every period:
+    {trial, outcome, periods, section_points (periods x dim), state_names}.
+    """
+@typing.overload
+def run_ensemble(model: Duffing, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
     """
     Monte Carlo escape trials: escape_mc's summary and its per-trial table under 'trials'. Releases the
     GIL; progress(done, total) is called in trial-periods a few times a second; Ctrl-C stops the run and
     raises KeyboardInterrupt carrying the partial result as its .result.
     
     Keys: settings {version, model, period, sigma, scheme, dt_requested, dt_eff, steps_per_period,
-    periods, trials, first_trial, seed, rng, start, tail_start}, problem {start, attractors {high, low,
-    saddle}, escape_criterion {rule, destination, capture_center, capture_radius, capture_check,
-    divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
+    periods, trials, first_trial, seed, rng, start, to, tail_start}, problem {start, to, attractors
+    {<orbit name>: orbit}, landscape, escape_criterion {rule, destination, capture_center,
+    capture_radius, capture_check, destinations [{name, capture_center, capture_radius,
+    capture_check}], divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
     lower_quartile, upper_quartile (each {probability, reached, value, lower, upper}), escape_rate
     {rate_per_period, lower, upper, confidence, tail_start, events, exposure[, undefined]},
     survival_kaplan_meier {time, survival, std_error, at_risk, events}, survival_resampled {time, mean,
-    std_dev, bin_size, draws}}, interrupted, wall_seconds; and trials {trial, outcome, periods, <state
-    names>} (escape_mc's CSV).
+    std_dev, bin_size, draws}}, destinations [{name, escaped, share, share_lower, share_upper,
+    escape_rate, cumulative_incidence {time, incidence}}], interrupted, wall_seconds; and trials
+    {trial, outcome, periods, destination, <state names>} (escape_mc's CSV). start and to name
+    attractors of the landscape (to: default every other stable orbit).
     """
 @typing.overload
-def run_ensemble(model: DuffingOU, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
+def run_ensemble(model: DuffingOU, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
     """
     Monte Carlo escape trials: escape_mc's summary and its per-trial table under 'trials'. Releases the
     GIL; progress(done, total) is called in trial-periods a few times a second; Ctrl-C stops the run and
     raises KeyboardInterrupt carrying the partial result as its .result.
     
     Keys: settings {version, model, period, sigma, scheme, dt_requested, dt_eff, steps_per_period,
-    periods, trials, first_trial, seed, rng, start, tail_start}, problem {start, attractors {high, low,
-    saddle}, escape_criterion {rule, destination, capture_center, capture_radius, capture_check,
-    divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
+    periods, trials, first_trial, seed, rng, start, to, tail_start}, problem {start, to, attractors
+    {<orbit name>: orbit}, landscape, escape_criterion {rule, destination, capture_center,
+    capture_radius, capture_check, destinations [{name, capture_center, capture_radius,
+    capture_check}], divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
     lower_quartile, upper_quartile (each {probability, reached, value, lower, upper}), escape_rate
     {rate_per_period, lower, upper, confidence, tail_start, events, exposure[, undefined]},
     survival_kaplan_meier {time, survival, std_error, at_risk, events}, survival_resampled {time, mean,
-    std_dev, bin_size, draws}}, interrupted, wall_seconds; and trials {trial, outcome, periods, <state
-    names>} (escape_mc's CSV).
+    std_dev, bin_size, draws}}, destinations [{name, escaped, share, share_lower, share_upper,
+    escape_rate, cumulative_incidence {time, incidence}}], interrupted, wall_seconds; and trials
+    {trial, outcome, periods, destination, <state names>} (escape_mc's CSV). start and to name
+    attractors of the landscape (to: default every other stable orbit).
     """
 @typing.overload
-def run_ensemble(model: DuffingBandpass, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
+def run_ensemble(model: DuffingBandpass, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
     """
     Monte Carlo escape trials: escape_mc's summary and its per-trial table under 'trials'. Releases the
     GIL; progress(done, total) is called in trial-periods a few times a second; Ctrl-C stops the run and
     raises KeyboardInterrupt carrying the partial result as its .result.
     
     Keys: settings {version, model, period, sigma, scheme, dt_requested, dt_eff, steps_per_period,
-    periods, trials, first_trial, seed, rng, start, tail_start}, problem {start, attractors {high, low,
-    saddle}, escape_criterion {rule, destination, capture_center, capture_radius, capture_check,
-    divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
+    periods, trials, first_trial, seed, rng, start, to, tail_start}, problem {start, to, attractors
+    {<orbit name>: orbit}, landscape, escape_criterion {rule, destination, capture_center,
+    capture_radius, capture_check, destinations [{name, capture_center, capture_radius,
+    capture_check}], divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
     lower_quartile, upper_quartile (each {probability, reached, value, lower, upper}), escape_rate
     {rate_per_period, lower, upper, confidence, tail_start, events, exposure[, undefined]},
     survival_kaplan_meier {time, survival, std_error, at_risk, events}, survival_resampled {time, mean,
-    std_dev, bin_size, draws}}, interrupted, wall_seconds; and trials {trial, outcome, periods, <state
-    names>} (escape_mc's CSV).
+    std_dev, bin_size, draws}}, destinations [{name, escaped, share, share_lower, share_upper,
+    escape_rate, cumulative_incidence {time, incidence}}], interrupted, wall_seconds; and trials
+    {trial, outcome, periods, destination, <state names>} (escape_mc's CSV). start and to name
+    attractors of the landscape (to: default every other stable orbit).
     """
 @typing.overload
-def run_ensemble(model: Helmholtz, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
+def run_ensemble(model: Helmholtz, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
     """
     Monte Carlo escape trials: escape_mc's summary and its per-trial table under 'trials'. Releases the
     GIL; progress(done, total) is called in trial-periods a few times a second; Ctrl-C stops the run and
     raises KeyboardInterrupt carrying the partial result as its .result.
     
     Keys: settings {version, model, period, sigma, scheme, dt_requested, dt_eff, steps_per_period,
-    periods, trials, first_trial, seed, rng, start, tail_start}, problem {start, attractors {high, low,
-    saddle}, escape_criterion {rule, destination, capture_center, capture_radius, capture_check,
-    divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
+    periods, trials, first_trial, seed, rng, start, to, tail_start}, problem {start, to, attractors
+    {<orbit name>: orbit}, landscape, escape_criterion {rule, destination, capture_center,
+    capture_radius, capture_check, destinations [{name, capture_center, capture_radius,
+    capture_check}], divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
     lower_quartile, upper_quartile (each {probability, reached, value, lower, upper}), escape_rate
     {rate_per_period, lower, upper, confidence, tail_start, events, exposure[, undefined]},
     survival_kaplan_meier {time, survival, std_error, at_risk, events}, survival_resampled {time, mean,
-    std_dev, bin_size, draws}}, interrupted, wall_seconds; and trials {trial, outcome, periods, <state
-    names>} (escape_mc's CSV).
+    std_dev, bin_size, draws}}, destinations [{name, escaped, share, share_lower, share_upper,
+    escape_rate, cumulative_incidence {time, incidence}}], interrupted, wall_seconds; and trials
+    {trial, outcome, periods, destination, <state names>} (escape_mc's CSV). start and to name
+    attractors of the landscape (to: default every other stable orbit).
+    """
+@typing.overload
+def run_ensemble(model: DuffingArray2, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
+    """
+    Monte Carlo escape trials: escape_mc's summary and its per-trial table under 'trials'. Releases the
+    GIL; progress(done, total) is called in trial-periods a few times a second; Ctrl-C stops the run and
+    raises KeyboardInterrupt carrying the partial result as its .result.
+    
+    Keys: settings {version, model, period, sigma, scheme, dt_requested, dt_eff, steps_per_period,
+    periods, trials, first_trial, seed, rng, start, to, tail_start}, problem {start, to, attractors
+    {<orbit name>: orbit}, landscape, escape_criterion {rule, destination, capture_center,
+    capture_radius, capture_check, destinations [{name, capture_center, capture_radius,
+    capture_check}], divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
+    lower_quartile, upper_quartile (each {probability, reached, value, lower, upper}), escape_rate
+    {rate_per_period, lower, upper, confidence, tail_start, events, exposure[, undefined]},
+    survival_kaplan_meier {time, survival, std_error, at_risk, events}, survival_resampled {time, mean,
+    std_dev, bin_size, draws}}, destinations [{name, escaped, share, share_lower, share_upper,
+    escape_rate, cumulative_incidence {time, incidence}}], interrupted, wall_seconds; and trials
+    {trial, outcome, periods, destination, <state names>} (escape_mc's CSV). start and to name
+    attractors of the landscape (to: default every other stable orbit).
+    """
+@typing.overload
+def run_ensemble(model: DuffingArray3, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
+    """
+    Monte Carlo escape trials: escape_mc's summary and its per-trial table under 'trials'. Releases the
+    GIL; progress(done, total) is called in trial-periods a few times a second; Ctrl-C stops the run and
+    raises KeyboardInterrupt carrying the partial result as its .result.
+    
+    Keys: settings {version, model, period, sigma, scheme, dt_requested, dt_eff, steps_per_period,
+    periods, trials, first_trial, seed, rng, start, to, tail_start}, problem {start, to, attractors
+    {<orbit name>: orbit}, landscape, escape_criterion {rule, destination, capture_center,
+    capture_radius, capture_check, destinations [{name, capture_center, capture_radius,
+    capture_check}], divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
+    lower_quartile, upper_quartile (each {probability, reached, value, lower, upper}), escape_rate
+    {rate_per_period, lower, upper, confidence, tail_start, events, exposure[, undefined]},
+    survival_kaplan_meier {time, survival, std_error, at_risk, events}, survival_resampled {time, mean,
+    std_dev, bin_size, draws}}, destinations [{name, escaped, share, share_lower, share_upper,
+    escape_rate, cumulative_incidence {time, incidence}}], interrupted, wall_seconds; and trials
+    {trial, outcome, periods, destination, <state names>} (escape_mc's CSV). start and to name
+    attractors of the landscape (to: default every other stable orbit).
     """
 @typing.overload
 def shoot(model: Duffing, guess: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
@@ -968,6 +1545,18 @@ def shoot(model: Helmholtz, guess: collections.abc.Sequence[typing.SupportsFloat
     Newton on the period map from a section point: the orbit (as periodic_orbits gives them), or None if
     it does not converge.
     """
+@typing.overload
+def shoot(model: DuffingArray2, guess: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    Newton on the period map from a section point: the orbit (as periodic_orbits gives them), or None if
+    it does not converge.
+    """
+@typing.overload
+def shoot(model: DuffingArray3, guess: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    Newton on the period map from a section point: the orbit (as periodic_orbits gives them), or None if
+    it does not converge.
+    """
 def simulate_sweep(model: Duffing, *, f_high_hz: typing.SupportsFloat | typing.SupportsIndex = 20.0, f_low_hz: typing.SupportsFloat | typing.SupportsIndex = 15.0, frequencies: typing.SupportsInt | typing.SupportsIndex = 51, f_n: typing.SupportsFloat | typing.SupportsIndex = 20.0, sigma: typing.SupportsFloat | typing.SupportsIndex = 0.0, measurement_noise: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.SupportsInt | typing.SupportsIndex = 1, csv_path: str = '') -> dict:
     """
     A quasi-static sweep down then up (the experiment's protocol): {f_hz, omega, amplitude, direction,
@@ -983,4 +1572,4 @@ def trial_protocol(model: Duffing, *, sigma: typing.SupportsFloat | typing.Suppo
 F_N: float = 20.0
 PAPER_ANALYTIC_FIT: dict = {'beta': -0.48, 'F0': 0.0104, 'eta': 0.0104}
 __version__: str
-defaults: dict = {'shooting': {'steps_per_period': 2048, 'max_iterations': 40, 'tolerance': 1e-12}, 'continuation': {'parameter': 'Omega', 'lower': 0.75, 'upper': 1.05, 'initial_step': 0.005, 'min_step': 1e-07, 'max_step': 0.02, 'max_points': 20000, 'steps_per_period': 1024, 'tolerance': 1e-11, 'special_tolerance': 1e-10, 'f_n': 20.0}, 'ensemble': {'sigma': 0.0045, 'steps_per_period': 128, 'dt': 0.0, 'scheme': 'ou-strang', 'periods': 5000, 'trials': 200, 'first_trial': 0, 'seed': 1, 'threads': 0}, 'escape': {'start': 'high', 'capture_radius': 0.0, 'divergence_bound': 10.0}, 'statistics': {'horizon': 0, 'tail_start': -1.0, 'slowest_multiplier': 0.0, 'confidence': 0.95, 'bin_size': 50, 'draws': 10, 'seed': 0}, 'basins': {'x_min': -1.5, 'x_max': 1.5, 'v_min': -1.5, 'v_max': 1.5, 'nx': 401, 'nv': 401, 'phase': 0.0, 'max_periods': 3000, 'steps_per_period': 128, 'divergence_bound': 10.0, 'threads': 0}, 'read_sweep': {'f_n': 20.0, 'a_p': 0.0, 'minimum_samples': 3, 'frequency_column': '', 'frequency_unit': '', 'amplitude_column': '', 'amplitude_unit': '', 'branch_column': '', 'direction_column': '', 'order_column': ''}, 'sweep': {'f_high_hz': 20.0, 'f_low_hz': 15.0, 'frequencies': 51, 'f_n': 20.0, 'settle_periods': 600, 'ramp_periods': 100, 'measure_periods': 20, 'steps_per_period': 256, 'sigma': 0.0, 'measurement_noise': 0.0, 'seed': 1}, 'protocol': {'f_start_hz': 20.0, 'f_hold_hz': 18.0, 'ramp_end_s': 40.0, 'noise_on_s': 70.0, 'end_s': 225.0, 'f_n': 20.0, 'sigma': 0.0045, 'dt': 0.001, 'samples_per_second': 200, 'seed': 1, 'trial': 0, 'escape_hold_periods': 20}, 'quasipotential': {'method': 'both', 'steps_per_period': 128, 'launch_level': 1e-08, 'grid': 256, 'angles': 24, 'phases': 8, 'phase_range': 3.141592653589793, 'refine_seeds': 4, 'coarse_grid': 64, 'initial_periods': 40}, 'rare_event': {'sigma': 0.003, 'steps_per_period': 128, 'dt': 0.0, 'scheme': 'ou-strang', 'score': 'distance', 'start_level': 1.0, 'burn_in': -1, 'replicas': 200, 'kill': 10, 'runs': 10, 'seed': 1, 'first_run': 0, 'max_iterations': 10000000, 'max_periods': 10000000, 'threads': 0}}
+defaults: dict = {'shooting': {'steps_per_period': 2048, 'max_iterations': 40, 'tolerance': 1e-12}, 'continuation': {'parameter': 'Omega', 'lower': 0.75, 'upper': 1.05, 'initial_step': 0.005, 'min_step': 1e-07, 'max_step': 0.02, 'max_points': 20000, 'steps_per_period': 1024, 'tolerance': 1e-11, 'special_tolerance': 1e-10, 'f_n': 20.0}, 'ensemble': {'sigma': 0.0045, 'steps_per_period': 128, 'dt': 0.0, 'scheme': 'ou-strang', 'periods': 5000, 'trials': 200, 'first_trial': 0, 'seed': 1, 'threads': 0}, 'escape': {'start': 'high', 'to': list(), 'capture_radius': 0.0, 'divergence_bound': 10.0}, 'statistics': {'horizon': 0, 'tail_start': -1.0, 'slowest_multiplier': 0.0, 'confidence': 0.95, 'bin_size': 50, 'draws': 10, 'seed': 0}, 'basins': {'x_min': -1.5, 'x_max': 1.5, 'v_min': -1.5, 'v_max': 1.5, 'nx': 401, 'nv': 401, 'phase': 0.0, 'max_periods': 3000, 'steps_per_period': 128, 'divergence_bound': 10.0, 'threads': 0, 'x_axis': '', 'v_axis': '', 'through': ''}, 'read_sweep': {'f_n': 20.0, 'a_p': 0.0, 'minimum_samples': 3, 'frequency_column': '', 'frequency_unit': '', 'amplitude_column': '', 'amplitude_unit': '', 'branch_column': '', 'direction_column': '', 'order_column': ''}, 'sweep': {'f_high_hz': 20.0, 'f_low_hz': 15.0, 'frequencies': 51, 'f_n': 20.0, 'settle_periods': 600, 'ramp_periods': 100, 'measure_periods': 20, 'steps_per_period': 256, 'sigma': 0.0, 'measurement_noise': 0.0, 'seed': 1}, 'protocol': {'f_start_hz': 20.0, 'f_hold_hz': 18.0, 'ramp_end_s': 40.0, 'noise_on_s': 70.0, 'end_s': 225.0, 'f_n': 20.0, 'sigma': 0.0045, 'dt': 0.001, 'samples_per_second': 200, 'seed': 1, 'trial': 0, 'escape_hold_periods': 20}, 'quasipotential': {'method': 'both', 'steps_per_period': 128, 'launch_level': 1e-08, 'grid': 256, 'angles': 24, 'phases': 8, 'phase_range': 3.141592653589793, 'refine_seeds': 4, 'coarse_grid': 64, 'initial_periods': 40}, 'rare_event': {'sigma': 0.003, 'steps_per_period': 128, 'dt': 0.0, 'scheme': 'ou-strang', 'score': 'distance', 'start_level': 1.0, 'burn_in': -1, 'replicas': 200, 'kill': 10, 'runs': 10, 'seed': 1, 'first_run': 0, 'max_iterations': 10000000, 'max_periods': 10000000, 'threads': 0}}

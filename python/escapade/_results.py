@@ -89,17 +89,25 @@ def _rate(r: dict) -> str:
 
 class EnsembleResult(Result):
     """Monte Carlo escape trials (run_ensemble), escape_mc's summary: 'settings' (model, sigma,
-    scheme, dt_eff, seed, version, ...), 'problem' (attractors, capture ball), 'statistics'
-    (counts, median_escape_period and quartiles with 95% intervals, escape_rate, the Kaplan-Meier
-    and the paper's resampled survival), 'interrupted', 'wall_seconds'; and escape_mc's CSV as
-    'trials' (trial, outcome, periods and the section point's components)."""
+    scheme, dt_eff, seed, version, ...), 'problem' (the landscape's orbits, start, destinations and
+    their capture balls), 'statistics' (counts, median_escape_period and quartiles with 95%
+    intervals, escape_rate, the Kaplan-Meier and the paper's resampled survival), 'destinations'
+    (per destination: escapes, share with its interval, rate, cumulative incidence),
+    'interrupted', 'wall_seconds'; and escape_mc's CSV as 'trials' (trial, outcome, periods,
+    destination and the section point's components)."""
 
     def summary(self) -> str:
         s, st = self["settings"], self["statistics"]
-        return (f"{s['model']['kind']} sigma={s['sigma']:g}, Omega={s['model']['Omega']:g}, start {s['start']}, "
+        text = (f"{s['model']['kind']} sigma={s['sigma']:g}, Omega={s['model']['Omega']:g}, start {s['start']}, "
                 f"{s['trials']} trials x {s['periods']} periods, {s['scheme']} dt_eff={s['dt_eff']:.6g}, "
                 f"seed {s['seed']}: escaped {st['escaped']}, censored {st['censored']}, diverged {st['diverged']}; "
                 f"median escape period {_quantile(st['median_escape_period'])}; rate {_rate(st['escape_rate'])}")
+        destinations = self.get("destinations") or []
+        if len(destinations) > 1:
+            text += "; first destination " + ", ".join(
+                f"{d['name']} {d['escaped']}" + ("" if d["share"] is None else f" ({100 * d['share']:.0f}%)")
+                for d in destinations)
+        return text
 
     def to_pandas(self):
         """The per-trial table as a DataFrame (escape_mc's CSV)."""

@@ -54,12 +54,13 @@ def frequency_response(ax, omega, amplitude, stable, folds=(), label=None, colou
     ax.set_ylabel("first-harmonic amplitude")
 
 
-def basins(ax, labels, x, v, legend, attractors=(), saddle=None, title=None):
-    """A basin map: labels[i, j] at (x[j], v[i]) in the paper's colours, attractors marked."""
+def basins(ax, labels, x, v, legend, attractors=(), saddle=None, title=None, axes=("x", "v")):
+    """A basin map: labels[i, j] at (x[j], v[i]) in the paper's colours (others: the colour cycle),
+    attractors marked at their (x, v) points; `axes` names the slice's coordinates."""
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
 
-    colours = [BASIN_COLOURS.get(name, "#9467bd") for name in legend]
+    colours = [BASIN_COLOURS.get(name, f"C{(k + 4) % 10}") for k, name in enumerate(legend)]
     ax.imshow(labels, origin="lower", extent=(x[0], x[-1], v[0], v[-1]), cmap=ListedColormap(colours),
               vmin=-0.5, vmax=len(legend) - 0.5, interpolation="nearest", aspect="auto")
     handles = [Patch(color=c, label=f"{n} basin" if n in ("high", "low") else n)
@@ -72,8 +73,12 @@ def basins(ax, labels, x, v, legend, attractors=(), saddle=None, title=None):
         h, = ax.plot(*saddle, ATTRACTOR_MARKERS["saddle"], color="yellow", mec="black", ms=9, ls="none",
                      label="saddle orbit")
         handles.append(h)
-    ax.set_xlabel(r"displacement $x$ (phase-0 section)")
-    ax.set_ylabel(r"velocity $\dot x$")
+    if tuple(axes) == ("x", "v"):
+        ax.set_xlabel(r"displacement $x$ (phase-0 section)")
+        ax.set_ylabel(r"velocity $\dot x$")
+    else:
+        ax.set_xlabel(f"${axes[0]}$ (section)")
+        ax.set_ylabel(f"${axes[1]}$")
     if title:
         ax.set_title(title, fontsize=10)
     return handles
@@ -204,6 +209,37 @@ def quasipotential(ax, f_hz, high_to_low, low_to_high, folds_hz=(), marks=()):
 
 # --- any result: escapade.plot.draw and `python -m escapade plot FILE...` ---------------------------
 
+def landscape(ax, record, first=0, second=1, title=None):
+    """The period-1 orbits of a landscape (escapade.landscape) in the plane of two displacements'
+    first-harmonic amplitudes (an array's beams 1 and 2): stable orbits filled, unstable open with
+    their unstable dimension, each named; the completeness check in the title."""
+    names = list(record["orbits"][0]["amplitudes"]) if record["orbits"] else []
+    if len(names) <= max(first, second):
+        raise ValueError("the landscape's model has fewer displacements than the plot's axes")
+    kx, ky = names[first], names[second]
+    groups = []  # orbits of nearly equal amplitudes (a saddle beside the high orbit) share one label
+    for o in record["orbits"]:
+        x, y = o["amplitudes"][kx], o["amplitudes"][ky]
+        stable = o["stability"] == "stable"
+        ax.plot(x, y, "o", ms=9 if stable else 7, mfc="C3" if stable else "white", mec="C3" if stable else "0.3",
+                mew=1.5, zorder=3)
+        label = o["name"] if stable else f"{o['name']} ({o['unstable_dimension']})"
+        near = next((g for g in groups if abs(g[0] - x) < 0.06 and abs(g[1] - y) < 0.06), None)
+        if near is None:
+            groups.append([x, y, [label]])
+        else:
+            near[2].append(label)
+    for x, y, labels in groups:
+        ax.annotate(", ".join(labels), (x, y), textcoords="offset points", xytext=(7, 6), fontsize=8)
+    ax.set_xlabel(f"amplitude of {kx}")
+    ax.set_ylabel(f"amplitude of {ky}")
+    check = "complete" if record["complete"] else f"orbits may be missing (index sum {record['index_sum']})"
+    ax.set_title(title or f"{record['model']['kind']} at Omega = {record['Omega']:g}: "
+                          f"{len(record['stable'])} stable of {len(record['orbits'])} ({check})", fontsize=9)
+    ax.set_aspect("equal", adjustable="datalim")
+    return ax
+
+
 def _run_label(settings, varying):
     """A legend entry naming what differs between runs (sigma by default)."""
     parts = []
@@ -239,6 +275,29 @@ def survival_runs(ax, runs, labels=None, confidence=0.95):
     ax.set_ylabel(r"$P(t)$, probability of not having escaped (Kaplan-Meier)")
     ax.set_title(f"Survival, {100 * confidence:.0f}% pointwise bands", fontsize=10)
     ax.legend(fontsize=8)
+
+
+def destinations(ax, r):
+    """Where one escape_mc run's escapes went (several destinations): each destination's cumulative
+    incidence, the probability of having escaped there by t, with its share of the escapes (and its
+    exact 95% interval) and rate in the legend, and the Kaplan-Meier survival above them (together
+    they add up to 1)."""
+    km = r["statistics"]["survival_kaplan_meier"]
+    ax.step(km["time"], km["survival"], where="post", color="k", label="not escaped (Kaplan-Meier)")
+    for i, d in enumerate(r["destinations"]):
+        c = d["cumulative_incidence"]
+        rate = d["escape_rate"]["rate_per_period"]
+        share = "no escapes" if d["share"] is None else (
+            f"share {d['share']:.2f} [{d['share_lower']:.2f}, {d['share_upper']:.2f}]")
+        ax.step(c["time"], c["incidence"], where="post", color=f"C{i}",
+                label=f"to {d['name']}: {d['escaped']} escapes, {share}" +
+                      ("" if rate is None else f", rate {rate:.3g}/period"))
+    ax.set_ylim(0, 1.02)
+    ax.set_xlabel("time (forcing periods)")
+    ax.set_ylabel("probability")
+    s = r["settings"]
+    ax.set_title(f"First destination from {s['start']}, sigma = {s['sigma']:g}", fontsize=10)
+    ax.legend(fontsize=8, loc="center right")
 
 
 def splitting_runs(ax, r):
@@ -310,10 +369,17 @@ def _frequency_response_result(ax, fr):
 
 
 def _basins_result(ax, b):
+    from . import MODELS
+
+    s = b["settings"]
+    names = next((list(c.state_names) for c in MODELS if c().kind == b["model"]["kind"]), ["x", "v"])
+    axes = (s.get("x_axis", names[0]), s.get("v_axis", names[len(names) // 2]))
+    i, j = names.index(axes[0]), names.index(axes[1])
+    through = f", through {s['through']}" if s.get("through") else ""
     handles = basins(ax, b["labels"], b["x"], b["v"], list(b["legend"]),
-                     [(a["name"], a["section_point"]) for a in b["attractors"]],
+                     [(a["name"], (a["section_point"][i], a["section_point"][j])) for a in b["attractors"]],
                      title=f"Basins at $\\Omega$ = {b['model']['Omega']:g}, section phase "
-                           f"{b['settings']['section_phase']:g}")
+                           f"{s['section_phase']:g}{through}", axes=axes)
     ax.legend(handles=handles, fontsize=8, loc="upper right", framealpha=0.9)
 
 
@@ -364,7 +430,10 @@ def draw(results, ax=None):
     fig = ax.figure
     r = results[0]
     if kind == "escape_mc":
-        survival_runs(ax, results)
+        if len(results) == 1 and len(r.get("destinations") or []) > 1:
+            destinations(ax, r)
+        else:
+            survival_runs(ax, results)
     elif kind == "escape_rate":
         if len(results) == 1:
             splitting_runs(ax, r)

@@ -3,6 +3,7 @@
 #include "escapade/continuation/frequency_response.hpp"
 #include "escapade/core/ode/rk4.hpp"
 #include "escapade/core/orbit/attractors.hpp"
+#include "escapade/core/orbit/landscape.hpp"
 #include "escapade/models/registry.hpp"
 #include "escapade/orbit/setup_bound.hpp"
 
@@ -58,10 +59,11 @@ struct Classifier {
 };
 
 // One thread's lockstep block: pulls grid points from `next` until none is left. A grid point
-// (x[j], v[i]) is the state with q_0 = x[j], q_0' = v[i] and every other component 0.
+// (x[j], v[i]) is `base` with its coordinates ix = x[j] and iv = v[i].
 template <class S, int L, class Flow, class NextPoint>
 ESCAPADE_KERNEL void run_block(const Flow& stepper, const Classifier<S>& classify, const std::vector<double>& xs,
-               const std::vector<double>& vs, NextPoint&& next_point, std::uint8_t* labels, Progress* progress) {
+               const std::vector<double>& vs, const typename S::State& base, int ix, int iv, NextPoint&& next_point,
+               std::uint8_t* labels, Progress* progress) {
   constexpr int n = S::dim;
   const std::int64_t nx = std::int64_t(xs.size()), total = nx * std::int64_t(vs.size());
   alignas(64) double X[n][L];
@@ -79,9 +81,9 @@ ESCAPADE_KERNEL void run_block(const Flow& stepper, const Classifier<S>& classif
     for (;;) {
       const std::int64_t p = next_point();
       if (p >= total) break;
-      typename S::State y = S::State::Zero();
-      y[0] = xs[std::size_t(p % nx)];
-      y[S::dof] = vs[std::size_t(p / nx)];
+      typename S::State y = base;
+      y[ix] = xs[std::size_t(p % nx)];
+      y[iv] = vs[std::size_t(p / nx)];
       const int label = classify(y, 0);
       if (label >= 0) {
         labels[p] = std::uint8_t(label);
@@ -120,6 +122,39 @@ ESCAPADE_KERNEL void run_block(const Flow& stepper, const Classifier<S>& classif
 }
 
 bool finite(double a) { return std::isfinite(a); }
+
+// The state index of a coordinate named `name` (empty: `fallback`); std::invalid_argument naming
+// the model's coordinates otherwise.
+template <class S>
+int coordinate(const std::string& name, int fallback) {
+  if (name.empty()) return fallback;
+  std::string known;
+  for (int i = 0; i < S::dim; ++i) {
+    if (name == S::state_names[std::size_t(i)]) return i;
+    known += (i ? ", " : "") + std::string(S::state_names[std::size_t(i)]);
+  }
+  throw std::invalid_argument("no coordinate '" + name + "' (" + S::kind + " has " + known + ")");
+}
+
+// The slice's coordinates and base point from the settings, into r.
+template <class S>
+void resolve_slice(const S& model, const BasinSettings& s, const Landscape<S>& landscape,
+                   const std::vector<PeriodicOrbit<S>>& stable_orbits, double t0, BasinResult<S>& r) {
+  r.x_index = coordinate<S>(s.x_axis, 0);
+  r.v_index = coordinate<S>(s.v_axis, S::dof);
+  if (r.x_index == r.v_index) throw std::invalid_argument("the slice needs two different coordinates");
+  r.base = S::State::Zero();
+  r.through = s.through;
+  if (s.through.empty() && S::dof > 1) {
+    for (const LandscapeOrbit<S>& o : landscape.orbits)  // the first stable orbit given, by its landscape name
+      if ((o.orbit.y0 - stable_orbits.front().y0).norm() < 1e-7) r.through = o.name;
+  }
+  if (!r.through.empty()) r.base = orbit_point_at(model, landscape.at(r.through).orbit.y0, t0);
+  for (const auto& [name, value] : s.at) {
+    if (!std::isfinite(value)) throw std::invalid_argument("the slice's value of " + name + " must be finite");
+    r.base[coordinate<S>(name, 0)] = value;
+  }
+}
 
 }  // namespace
 
@@ -194,6 +229,13 @@ void validate(const BasinSettings& s) {
 }
 
 template <class S>
+void check_slice(const BasinSettings& s, const S&) {
+  if (coordinate<S>(s.x_axis, 0) == coordinate<S>(s.v_axis, S::dof))
+    throw std::invalid_argument("the slice needs two different coordinates");
+  for (const auto& a : s.at) (void)coordinate<S>(a.first, 0);
+}
+
+template <class S>
 typename S::State orbit_point_at(const S& model, const typename S::State& phase0_point, double t, int steps_per_period) {
   return flow_for(model, phase0_point, 0.0, t, steps_per_period);
 }
@@ -237,9 +279,11 @@ BasinResult<S> compute_basins(const S& model, const std::vector<PeriodicOrbit<S>
   r.section_phase = theta;
 
   // Neighbours on the section: the given orbits and every period-1 orbit on the continued curve.
+  const Landscape<S> landscape = landscape_of(model, continued_orbits(model));
   std::vector<State> neighbours0;
   for (const PeriodicOrbit<S>& o : stable_orbits) neighbours0.push_back(o.y0);
-  for (const PeriodicOrbit<S>& o : continued_orbits(model)) {
+  for (const LandscapeOrbit<S>& l : landscape.orbits) {
+    const PeriodicOrbit<S>& o = l.orbit;
     const bool known = std::any_of(neighbours0.begin(), neighbours0.end(),
                                    [&](const State& p) { return (p - o.y0).norm() < 1e-7; });
     if (!known) neighbours0.push_back(o.y0);
@@ -247,7 +291,13 @@ BasinResult<S> compute_basins(const S& model, const std::vector<PeriodicOrbit<S>
   std::vector<State> neighbours;
   for (const State& p : neighbours0) neighbours.push_back(orbit_point_at(model, p, t0));
 
-  const std::vector<std::string> names = attractor_names(stable_orbits);
+  // Names: the paper's (high, low) for one degree of freedom, the landscape's (LL, HL) for several.
+  std::vector<std::string> names = attractor_names(stable_orbits);
+  if constexpr (S::dof > 1)
+    for (std::size_t a = 0; a < stable_orbits.size(); ++a)
+      for (const LandscapeOrbit<S>& o : landscape.orbits)
+        if ((o.orbit.y0 - stable_orbits[a].y0).norm() < 1e-7) names[a] = o.name;
+  resolve_slice(model, settings, landscape, stable_orbits, t0, r);
   Classifier<S> classify;
   classify.bound = settings.divergence_bound;
   classify.max_periods = settings.max_periods;
@@ -296,7 +346,7 @@ BasinResult<S> compute_basins(const S& model, const std::vector<PeriodicOrbit<S>
   with_lanes(model, [&](const auto& lane_model) {
     const PeriodFlow<std::decay_t<decltype(lane_model)>> stepper(lane_model, theta, settings.steps_per_period);
 #pragma omp parallel num_threads(threads)
-    run_block<S, lanes>(stepper, classify, r.x, r.v, next_point, labels, progress);
+    run_block<S, lanes>(stepper, classify, r.x, r.v, r.base, r.x_index, r.v_index, next_point, labels, progress);
   });
   r.cancelled = progress && progress->cancelled();
 
@@ -332,6 +382,7 @@ BasinResult<S> compute_basins(const S& model, const BasinSettings& settings, Pro
   template BasinResult<M> compute_basins<M>(const M&, const std::vector<PeriodicOrbit<M>>&, const BasinSettings&, \
                                             Progress*, const WorkSource&);                                    \
   template BasinResult<M> compute_basins<M>(const M&, const BasinSettings&, Progress*);                      \
+  template void check_slice<M>(const BasinSettings&, const M&);                                              \
   template M::State orbit_point_at<M>(const M&, const M::State&, double, int);                               \
   template CaptureCheck check_capture_lanes<M>(const M&, const CaptureBall<M>&, double, int, double, int);     \
   template CaptureCheck check_points_lanes<M>(const M&, const std::vector<M::State>&, const M::State&, double, int, \

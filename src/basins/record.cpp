@@ -12,6 +12,23 @@
 
 namespace escapade {
 
+namespace {
+
+// The slice in words: "(x, v), every other component 0", "(x2, v2) through LH's section point".
+template <class S>
+std::string slice_words(const BasinResult<S>& r) {
+  const std::string words = std::string("(") + S::state_names[std::size_t(r.x_index)] + ", " +
+                            S::state_names[std::size_t(r.v_index)] + ")";
+  if (!r.through.empty())
+    return words + " through " + r.through + "'s section point" + (r.settings.at.empty() ? "" : ", some set by hand (base_point)");
+  bool zero = true;
+  for (int i = 0; i < S::dim; ++i)
+    if (i != r.x_index && i != r.v_index && r.base[i] != 0.0) zero = false;
+  return words + (zero ? ", every other component 0" : ", the others at base_point");
+}
+
+}  // namespace
+
 template <class S>
 nlohmann::json to_json(const BasinResult<S>& r, const std::vector<PeriodicOrbit<S>>& orbits) {
   const BasinSettings& s = r.settings;
@@ -44,7 +61,11 @@ nlohmann::json to_json(const BasinResult<S>& r, const std::vector<PeriodicOrbit<
             {"phase", s.phase}, {"section_phase", r.section_phase}, {"section_time", r.section_phase / r.model.Omega},
             {"max_periods", s.max_periods}, {"steps_per_period", s.steps_per_period},
             {"divergence_bound", s.divergence_bound}, {"threads", s.threads}, {"threads_used", r.threads},
-            {"slice", std::string("(") + S::state_names[0] + ", " + S::state_names[S::dof] + "), every other component 0"},
+            {"slice", slice_words(r)},
+            {"x_axis", S::state_names[std::size_t(r.x_index)]},
+            {"v_axis", S::state_names[std::size_t(r.v_index)]},
+            {"through", r.through.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.through)},
+            {"base_point", vector_json(r.base)},
             {"integrator", "classical RK4, fixed step, forcing tabulated per stage"}}},
           {"labels", {{"dtype", "uint8"}, {"shape", {s.nv, s.nx}}, {"layout", "C order: row i is v[i], column j is x[j]"}}},
           {"axes", {{"x", axis(s.x_min, s.x_max, s.nx)}, {"v", axis(s.v_min, s.v_max, s.nv)},

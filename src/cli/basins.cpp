@@ -8,6 +8,7 @@
 #include "run.hpp"
 #include "escapade/basins/basins.hpp"
 #include "escapade/continuation/frequency_response.hpp"
+#include "escapade/core/orbit/landscape.hpp"
 #include "escapade/io/atomic_file.hpp"
 #include "escapade/io/npy.hpp"
 #include "escapade/basins/record.hpp"
@@ -54,6 +55,14 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   cli::add_number(app, "--steps-per-period", s.steps_per_period, "fixed RK4 steps per forcing period");
   cli::add_number(app, "--divergence-bound", s.divergence_bound, "|x| at a section crossing past which a point diverged");
   cli::add_number(app, "--threads", s.threads, "OpenMP threads (0: all)");
+  std::vector<std::string> axes, at;
+  app.add_option("--axes", axes, "the slice's two coordinates by name (default: " + std::string(S::state_names[0]) + " " +
+                                     S::state_names[S::dof] + "; --x-min .. --v-max are their box)")
+      ->expected(2);
+  app.add_option("--through", s.through, "the orbit whose section point the slice passes through, by its landscape "
+                                         "name (default: none, the other coordinates 0; several beams: the first "
+                                         "stable orbit)");
+  app.add_option("--at", at, "NAME=VALUE: a coordinate off the slice set to VALUE (after --through)");
   app.add_option("--out-prefix", out_prefix, "writes PATH.npy (labels) and PATH.json (sidecar)")->check(cli::file_path());
   cli::add_progress_options(app, display);
   app.set_version_flag("--version", std::string(version));
@@ -63,7 +72,25 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   cli::apply_frequency(frequency, model.Omega);
   validate_model(model);
   check_setup_work(model);
+  if (!axes.empty()) {
+    s.x_axis = axes[0];
+    s.v_axis = axes[1];
+  }
+  for (const std::string& a : at) {
+    const std::size_t eq = a.find('=');
+    double value = 0.0;
+    std::size_t used = 0;
+    try {
+      value = eq == std::string::npos ? 0.0 : std::stod(a.substr(eq + 1), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (eq == std::string::npos || eq == 0 || used == 0 || used != a.size() - eq - 1 || !std::isfinite(value))
+      throw std::invalid_argument("--at takes NAME=VALUE with a finite number, not '" + cli::quote_value(a) + "'");
+    s.at.emplace_back(a.substr(0, eq), value);
+  }
   validate(s);
+  check_slice(s, model);
   if (out_prefix.empty() || out_prefix.back() == '/' || std::filesystem::is_directory(out_prefix))
     throw std::invalid_argument("--out-prefix must name a file prefix (PATH gives PATH.npy and PATH.json), not a directory");
   // The attractors are the stable orbits on the continued curve at this Omega.
@@ -76,6 +103,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
     std::snprintf(omega, sizeof omega, "%.6g", model.Omega);
     throw std::invalid_argument(std::string("no stable period-1 orbit found at Omega = ") + omega);
   }
+  if (!s.through.empty()) (void)landscape_of(model, orbits).at(s.through);  // names the orbits when it is none
   // Both outputs open before the run: an unwritable path fails now, and leaves nothing.
   const std::string npy_path = out_prefix + ".npy", json_path = out_prefix + ".json";
   check_outputs({npy_path, json_path}, {"--out-prefix's .npy", "--out-prefix's .json"}, cli::model_inputs(app));
@@ -111,12 +139,14 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   }
 
   const double theta = r.section_phase;
-  std::printf("basins %s: %s, Omega = %g, %d x %d grid, x in [%g, %g], v in [%g, %g], section phase %g\n", version, S::kind,
-              model.Omega, s.nx, s.nv, s.x_min, s.x_max, s.v_min, s.v_max, theta);
+  const char *xa = S::state_names[std::size_t(r.x_index)], *va = S::state_names[std::size_t(r.v_index)];
+  std::printf("basins %s: %s, Omega = %g, %d x %d grid, %s in [%g, %g], %s in [%g, %g], section phase %g%s\n", version,
+              S::kind, model.Omega, s.nx, s.nv, xa, s.x_min, s.x_max, va, s.v_min, s.v_max, theta,
+              r.through.empty() ? "" : (", through " + r.through).c_str());
   for (std::size_t a = 0; a < r.attractors.size(); ++a) {
     const BasinAttractor<S>& b = r.attractors[a];
     std::printf("label %zu %-12s section point (%.5f, %.5f), capture radius %.4g%s: %.4f\n", a, b.name.c_str(),
-                b.section_point[0], b.section_point[S::dof], b.capture_radius, b.capture_check.safe ? "" : " (NOT safe)",
+                b.section_point[r.x_index], b.section_point[r.v_index], b.capture_radius, b.capture_check.safe ? "" : " (NOT safe)",
                 r.fractions[a]);
     if (!b.capture_check.safe)
       std::fprintf(stderr, "basins: warning: the capture ball of %s is not safe: a sampled point ended %.3g away\n",

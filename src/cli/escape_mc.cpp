@@ -3,6 +3,7 @@
 // model, Omega = 0.9, sigma = 0.0045, 200 trials, 5000 periods, start on the high-amplitude
 // attractor) with the validated large-step scheme; the paper's own is --scheme euler-maruyama --dt 1e-4.
 #include "checkpoint.hpp"
+#include "escape_options.hpp"
 #include "model_options.hpp"
 #include "run.hpp"
 #include "escapade/core/sde/schemes.hpp"
@@ -46,13 +47,61 @@ std::string format_rate(const RateEstimate& r) {
   return b;
 }
 
+std::string format_share(const DestinationStatistics& d) {
+  if (!std::isfinite(d.share)) return "undefined (no escapes)";
+  char b[120];
+  std::snprintf(b, sizeof b, "%.3f [95%% CI %.3f, %.3f]", d.share, d.share_lower, d.share_upper);
+  return b;
+}
+
+// The landscape's orbits on the section, each with its components.
+template <class S>
+std::string orbits_line(const EscapeProblem<S>& p) {
+  auto components = [](auto&& get) {
+    std::string out;
+    char b[40];
+    for (int i = 0; i < S::dim; ++i) {
+      std::snprintf(b, sizeof b, "%.5f", get(i));
+      out += (i ? ", " : "") + std::string(b);
+    }
+    return out;
+  };
+  std::string line = "orbits (";
+  for (int i = 0; i < S::dim; ++i) line += (i ? ", " : "") + std::string(S::state_names[std::size_t(i)]);
+  line += ") on the phase-0 section:";
+  bool first = true;
+  for (const LandscapeOrbit<S>& o : p.landscape.orbits) {
+    line += std::string(first ? " " : ", ") + o.name + " (" + components([&](int i) { return o.orbit.y0[i]; }) + ")";
+    first = false;
+  }
+  return line;
+}
+
+template <class S>
+std::string destinations_line(const EscapeProblem<S>& p) {
+  std::string out = "section point within";
+  for (std::size_t i = 0; i < p.to.size(); ++i) {
+    const CaptureBall<S>& ball = p.detector.destinations[i];
+    std::string radius;
+    char b[80];
+    for (int q = 0; q < (ball.per_plane() ? S::dof : 1); ++q) {  // a set's disc in every beam's plane
+      std::snprintf(b, sizeof b, "%s%.4g", q ? ", " : "", ball.per_plane() ? ball.radii[std::size_t(q)] : ball.radius);
+      radius += b;
+    }
+    out += std::string(i ? (i + 1 == p.to.size() ? " or" : ",") : "") + " " + (ball.per_plane() ? "(" + radius + ")" : radius) +
+           " of the " + p.to[i] + " attractor";
+  }
+  if (!p.detector.destinations.empty() && p.detector.destinations.front().per_plane())
+    out += " (a disc in each (q_i, q_i') plane)";
+  return out;
+}
+
 template <class S>
 int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   S model;
   EnsembleSettings settings;
-  const EscapeSettings escape;
-  StartAttractor start = escape.start;
-  double capture_radius = escape.capture_radius, divergence_bound = escape.divergence_bound, tail_start = -1.0;
+  EscapeSettings escape;
+  double tail_start = -1.0;
   std::string csv_path = "escape_mc_trials.csv", json_path = "escape_mc_summary.json";
   std::string checkpoint_path, resume_path;
   double checkpoint_every = 300.0;
@@ -75,10 +124,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
       ->excludes(steps);
   cli::add_number(app, "--seed", settings.seed, "seed of the counter-based noise");
   cli::add_number(app, "--threads", settings.threads, "OpenMP threads (0: all)");
-  std::map<std::string, StartAttractor> starts{{"high", StartAttractor::high}, {"low", StartAttractor::low}};
-  app.add_option("--start", start, "start attractor")->transform(CLI::CheckedTransformer(starts, CLI::ignore_case));
-  cli::add_number(app, "--capture-radius", capture_radius, "radius of the destination's capture ball (0: the largest safe one)");
-  cli::add_number(app, "--divergence-bound", divergence_bound, "|x| at a section crossing past which a trial has diverged");
+  cli::add_escape_options(app, escape);
   cli::add_number(app, "--tail-start", tail_start, "period from which the escape rate is fitted (-1: three relaxation times)");
   app.add_option("--csv", csv_path, "per-trial CSV output")->check(cli::file_path());
   app.add_option("--json", json_path, "JSON summary output")->check(cli::file_path());
@@ -97,15 +143,12 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   // Every output, the checkpoint too, checked before the set-up and the work.
   cli::CheckpointFile checkpoint(checkpoint_path, json_path + ".checkpoint", resume_path, {csv_path, json_path},
                                  {"--csv", "--json"}, cli::model_inputs(app));
-  const EscapeProblem<S> problem = make_escape_problem(model, start, capture_radius, divergence_bound);
-  if (!problem.capture_check.safe)
-    std::fprintf(stderr, "escape_mc: warning: capture radius %g is not safe: a sampled point ended %.3g from the destination\n",
-                 problem.detector.destination.radius, problem.capture_check.worst_distance);
+  const EscapeProblem<S> problem = make_escape_problem(model, escape);
+  cli::warn_unsafe_capture("escape_mc", problem);
 
   // The trials: all fresh, or where a checkpoint left them.
   nlohmann::json settings_record = run_settings(problem, settings, step_grid(settings, model), tail_start);
-  settings_record["capture_radius"] = problem.detector.destination.radius;  // what decides an escape, too
-  settings_record["divergence_bound"] = problem.detector.divergence_bound;
+  cli::record_escape_criterion(settings_record, problem);
   std::vector<TrialResult> finished;
   std::vector<TrialStart> pending;
   if (!resume_path.empty()) {
@@ -165,7 +208,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
 
   nlohmann::json summary = ensemble_summary(problem, settings, result, tail_start, seconds);
   if (const nlohmann::json d = session.distributed(items_per_rank); !d.is_null()) summary["distributed"] = d;
-  write_csv(csv->stream(), trials_table<S>(result.trials),
+  write_csv(csv->stream(), trials_table(problem, result.trials),
             {"escape_mc trials; settings: " + summary["settings"].dump(),
              "periods: escape period (escaped), divergence period (diverged) or horizon (censored); the state: the "
              "section point then (diverged: the last one inside the bound)"});
@@ -174,16 +217,13 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   json->commit();
   if (!result.cancelled) checkpoint.finish();  // done: the outputs hold it all
 
-  const auto& a = problem.attractors;
   const EscapeStatistics stats = run_statistics(problem, settings, result, tail_start);
   std::printf("escape_mc %s: %s, Omega = %g, sigma = %g, %u trials x %lld periods, %s, dt_eff = %.8g (%lld steps/period), seed %llu\n",
               version, S::kind, model.Omega, settings.sigma, settings.trials, (long long)settings.periods,
               settings.scheme.c_str(), result.grid.dt, (long long)result.grid.steps_per_period,
               (unsigned long long)settings.seed);
-  std::printf("attractors (x, v) on the phase-0 section: high (%.5f, %.5f), low (%.5f, %.5f), saddle (%.5f, %.5f)\n",
-              a.high.y0[0], a.high.y0[S::dof], a.low.y0[0], a.low.y0[S::dof], a.saddle.y0[0], a.saddle.y0[S::dof]);
-  std::printf("start %s; escape: section point within %.4g of the %s attractor (capture check %s)\n", to_string(start),
-              problem.detector.destination.radius, start == StartAttractor::high ? "low" : "high",
+  std::printf("%s\n", orbits_line(problem).c_str());
+  std::printf("start %s; escape: %s (capture check %s)\n", problem.from.c_str(), destinations_line(problem).c_str(),
               problem.capture_check.safe ? "safe" : "NOT safe");
   std::printf("escaped %d, censored %d, diverged %d%s\n", stats.escaped, stats.censored, stats.diverged,
               result.cancelled ? " (interrupted: running trials censored where they stopped)" : "");
@@ -191,6 +231,10 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   std::printf("quartiles %s and %s\n", format_quantile(stats.lower_quartile).c_str(),
               format_quantile(stats.upper_quartile).c_str());
   std::printf("escape rate %s\n", format_rate(stats.rate).c_str());
+  if (problem.to.size() > 1)
+    for (const DestinationStatistics& d : run_destinations(problem, result, stats.rate.tail_start))
+      std::printf("  to %s: %d escapes, share %s, rate %s\n", d.name.c_str(), d.escaped, format_share(d).c_str(),
+                  format_rate(d.rate).c_str());
   std::printf("wrote %s and %s in %.1f s\n", csv_path.c_str(), json_path.c_str(), seconds);
   if (result.cancelled) std::printf("the checkpoint %s holds the run: --resume %s continues it\n", checkpoint.path().c_str(),
                                     checkpoint.path().c_str());

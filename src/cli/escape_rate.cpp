@@ -3,6 +3,7 @@
 // Monte Carlo (escape_mc) would need too many periods. Defaults: the Duffing model at Omega = 0.9,
 // the validated large-step scheme, start on the high-amplitude attractor, the distance score.
 #include "checkpoint.hpp"
+#include "escape_options.hpp"
 #include "model_options.hpp"
 #include "run.hpp"
 #include "escapade/core/sde/schemes.hpp"
@@ -28,9 +29,7 @@ template <class S>
 int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   S model;
   RareEventSettings settings;
-  const EscapeSettings escape;
-  StartAttractor start = escape.start;
-  double capture_radius = escape.capture_radius, divergence_bound = escape.divergence_bound;
+  EscapeSettings escape;
   std::string json_path = "escape_rate_summary.json";
   std::string checkpoint_path, resume_path;
   double checkpoint_every = 300.0;
@@ -61,10 +60,7 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   cli::add_number(app, "--max-periods", settings.ams.max_steps, "periods an excursion (or the direct run) may take at most");
   cli::add_number(app, "--seed", settings.ams.seed, "seed of the counter-based noise");
   cli::add_number(app, "--threads", settings.ams.threads, "OpenMP threads over the runs (0: all)");
-  std::map<std::string, StartAttractor> starts{{"high", StartAttractor::high}, {"low", StartAttractor::low}};
-  app.add_option("--start", start, "start attractor")->transform(CLI::CheckedTransformer(starts, CLI::ignore_case));
-  cli::add_number(app, "--capture-radius", capture_radius, "radius of the destination's capture ball (0: the largest safe one)");
-  cli::add_number(app, "--divergence-bound", divergence_bound, "|x| at a section crossing past which a trajectory has diverged");
+  cli::add_escape_options(app, escape);
   app.add_option("--json", json_path, "JSON summary output")->check(cli::file_path());
   app.add_option("--checkpoint", checkpoint_path, "checkpoint file: the finished runs (default: the --json path + .checkpoint)")->check(cli::file_path());
   cli::add_number(app, "--checkpoint-every", checkpoint_every, "seconds between checkpoints (0: none)");
@@ -83,15 +79,12 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   // Every output, the checkpoint too, checked before the set-up and the work.
   cli::CheckpointFile checkpoint(checkpoint_path, json_path + ".checkpoint", resume_path, {json_path}, {"--json"},
                                  cli::model_inputs(app));
-  const EscapeProblem<S> problem = make_escape_problem(model, start, capture_radius, divergence_bound);
-  if (!problem.capture_check.safe)
-    std::fprintf(stderr, "escape_rate: warning: capture radius %g is not safe: a sampled point ended %.3g from the destination\n",
-                 problem.detector.destination.radius, problem.capture_check.worst_distance);
+  const EscapeProblem<S> problem = make_escape_problem(model, escape);
+  cli::warn_unsafe_capture("escape_rate", problem);
 
   // The runs: all to do, or those a checkpoint has not finished (a run restarts from its beginning).
   nlohmann::json record = rare_event_settings(problem, settings);
-  record["capture_radius"] = problem.detector.destination.radius;
-  record["divergence_bound"] = problem.detector.divergence_bound;
+  cli::record_escape_criterion(record, problem);
   std::vector<AmsRun> earlier;
   if (!resume_path.empty()) earlier = read_rare_checkpoint(cli::read_json_file(resume_path, "--resume"), record, resume_path);
   AmsSchedule schedule;
@@ -161,9 +154,13 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
               (unsigned long long)settings.ams.seed, settings.score.c_str());
   // The quadratic form at the saddle orbit is not the barrier (it overstates it many times over):
   // labelled as what it is; the minimum-action barrier is the quasipotential command's.
-  std::printf("start %s; A: quadratic quasipotential < %g sigma^2 (Sigma from %s; the quadratic form reaches %.4g at the "
-              "saddle orbit, an upper bound of the barrier, not U: the quasipotential command computes U)\n",
-              to_string(start), settings.start_level, result.covariance_source.c_str(), result.saddle_quasipotential);
+  std::string to;
+  for (const std::string& n : problem.to) to += (to.empty() ? "" : ", ") + n;
+  std::printf("start %s, destination %s; A: quadratic quasipotential < %g sigma^2 (Sigma from %s; the quadratic form "
+              "reaches %.4g at the saddle orbit, an upper bound of the barrier, not U: the quasipotential command "
+              "computes U)\n",
+              problem.from.c_str(), to.c_str(), settings.start_level, result.covariance_source.c_str(),
+              result.saddle_quasipotential);
   std::printf("%d runs x %d replicas (kill %d): %lld iterations, %lld trajectories, %lld periods stepped%s\n", r.rate.runs,
               settings.ams.replicas, settings.ams.kill, (long long)r.iterations, (long long)r.trajectories, (long long)r.steps,
               r.cancelled ? " (interrupted: the estimates use the finished runs)" : "");

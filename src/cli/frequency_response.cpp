@@ -29,7 +29,9 @@ int run(int argc, char** argv, const cli::ModelFile& file) {
                "phase-0 period map), with Floquet stability."};
   app.option_defaults()->always_capture_default();
   cli::add_model_options(app, model, file);
-  app.add_option("--parameter", s.parameter, "the parameter to continue in (Omega, F, beta, ...)");
+  app.add_option("--parameter", s.parameter, "the parameter to continue in (Omega, F, beta, an array's kappa, ...)");
+  app.add_option("--start", s.start, "the orbit at the range's lower end to start from, by its landscape name "
+                                     "(default: the lowest-amplitude one)");
   auto* lo = cli::add_number(app, "--omega-min,--lower", s.lower, "lower end of the parameter's range (the curve starts there)");
   auto* hi = cli::add_number(app, "--omega-max,--upper", s.upper, "upper end of the parameter's range");
   cli::add_number(app, "--fn", s.f_n, "natural frequency in Hz (f = Omega f_n)");
@@ -80,6 +82,9 @@ int run(int argc, char** argv, const cli::ModelFile& file) {
   }
   for (const SpecialPoint<S>& p : r.period_doublings) std::printf("period doubling at %s = %.10f\n", s.parameter.c_str(), p.value);
   if (r.period_doublings.empty()) std::printf("no period doubling in the range\n");
+  for (const SpecialPoint<S>& p : r.branch_points)
+    std::printf("branch point (a real multiplier through +1, the branch going on) at %s = %.10f\n", s.parameter.c_str(),
+                p.value);
   if (r.covered[0] < s.lower || r.covered[1] > s.upper)
     std::printf("the curve was followed over %s in [%g, %g], past the range%s\n", s.parameter.c_str(), r.covered[0],
                 r.covered[1], r.cut_off ? "" : ", to where the response is single-valued");

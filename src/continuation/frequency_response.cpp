@@ -1,6 +1,7 @@
 #include "escapade/continuation/frequency_response.hpp"
 
 #include "escapade/core/orbit/attractors.hpp"
+#include "escapade/core/orbit/landscape.hpp"
 #include "escapade/models/registry.hpp"
 #include "escapade/orbit/setup_bound.hpp"
 
@@ -206,7 +207,7 @@ FrequencyResponse<S> continue_frequency_response(const S& model, const Continuat
     throw std::invalid_argument("continuation steps must be positive with min_step <= max_step");
   if (s.steps_per_period < 4) throw std::invalid_argument("steps per period must be >= 4");
   if (s.max_points < 2) throw std::invalid_argument("max points must be >= 2");
-  FrequencyResponse<S> r{model, s, {}, {}, {}, 0, false, false, {s.lower, s.upper}};
+  FrequencyResponse<S> r{model, s, {}, {}, {}, {}, 0, false, false, {s.lower, s.upper}};
   const PeriodMapOnCurve<S> map(model, s.parameter, s.steps_per_period, r.period_map_evaluations);
   const ShootingOptions shooting{s.steps_per_period, 40, s.tolerance};
   auto orbits_at_value = [&](double p) { return find_period_one_orbits(map.model_at(p), shooting); };
@@ -229,6 +230,8 @@ FrequencyResponse<S> continue_frequency_response(const S& model, const Continuat
                              ", the start of the continuation");
   Vec<S> u;
   u << start_orbits.front().y0, s.lower;
+  if (!s.start.empty())  // a named orbit: its branch, followed from `lower` as it is
+    u << landscape_of(map.model_at(s.lower), start_orbits).at(s.start).orbit.y0, s.lower;
   Evaluation<S> e = map.at(u);
   Vec<S> t = tangent<S>(e.jacobian, Vec<S>::Unit(n));
   // Where `lower` has several orbits, the curve through the lowest one is first followed down to
@@ -236,7 +239,7 @@ FrequencyResponse<S> continue_frequency_response(const S& model, const Continuat
   // it stays multi-valued (a symmetric double well has an orbit in each well everywhere), the
   // start stays at `lower` and the result says the range cut the curve off.
   bool lower_cut = false;
-  if (start_orbits.size() > 1) {
+  if (start_orbits.size() > 1 && s.start.empty()) {
     Vec<S> d = u, td = tangent<S>(e.jacobian, Vec<S>(-Vec<S>::Unit(n)));
     std::optional<Evaluation<S>> found;
     double h = s.initial_step, last = s.lower;
@@ -305,6 +308,26 @@ FrequencyResponse<S> continue_frequency_response(const S& model, const Continuat
       r.folds.push_back({SpecialPoint<S>::Kind::fold, (*fold)[n], map.orbit(*fold), "fold"});
       fold_index.push_back(r.points.size());
     }
+    // A branch point: a real multiplier through +1 (det(M - I) changes sign) where the parameter
+    // goes on the same way; refined by bisection along the arc on det(M - I).
+    const double f0 = fold_indicator(e.flow.phi), f1 = fold_indicator(next->flow.phi);
+    if (f0 * f1 < 0.0 && t[n] * t_next[n] > 0.0) {
+      double lo = 0.0, hi = h, value = u_next[n];
+      std::optional<Evaluation<S>> at;
+      for (int it = 0; it < 60 && hi - lo > 1e-3 * s.tolerance; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        int its = 0;
+        const auto m = correct(map, Vec<S>(u + mid * t), t, s.tolerance, its);
+        if (!m) break;
+        at = m;
+        value = m->u[n];
+        (fold_indicator(m->flow.phi) * f0 > 0.0 ? lo : hi) = mid;
+      }
+      if (at)
+        r.branch_points.push_back({SpecialPoint<S>::Kind::branch_point, value,
+                                   orbit_from_flow<S>(typename S::State(at->u.template head<n>()), at->flow),
+                                   "branch-point"});
+    }
     // A period doubling: a multiplier crosses -1.
     const double d0 = doubling_indicator(e.flow.phi), d1 = doubling_indicator(next->flow.phi);
     if (d0 * d1 < 0.0) {
@@ -319,6 +342,10 @@ FrequencyResponse<S> continue_frequency_response(const S& model, const Continuat
     if (!outside) entered = true;
     if (!entered && (u[n] > ceiling || u[n] < floor)) {
       r.cut_off = true;  // from a start below the range, the curve ran away from it
+      break;
+    }
+    if (entered && outside && !s.start.empty()) {
+      r.complete = true;  // one named branch across the range: the other orbits are not asked for
       break;
     }
     if (entered && outside) {

@@ -26,23 +26,26 @@ nlohmann::json special(const SpecialPoint<S>& p, const ContinuationSettings& s) 
 template <class S>
 nlohmann::json to_json(const FrequencyResponse<S>& r) {
   const ContinuationSettings& s = r.settings;
-  nlohmann::json folds = nlohmann::json::array(), doublings = nlohmann::json::array();
+  nlohmann::json folds = nlohmann::json::array(), doublings = nlohmann::json::array(), branches = nlohmann::json::array();
   for (const SpecialPoint<S>& p : r.folds) folds.push_back(special(p, s));
   for (const SpecialPoint<S>& p : r.period_doublings) doublings.push_back(special(p, s));
+  for (const SpecialPoint<S>& p : r.branch_points) branches.push_back(special(p, s));
   nlohmann::json j = {{"version", version},
                       {"model", to_json(r.model)},
                       {"method", "pseudo-arclength continuation of the phase-0 period map (RK4 with variational equations)"},
                       {"settings", {{"parameter", s.parameter}, {"lower", s.lower}, {"upper", s.upper},
                                     {"initial_step", s.initial_step}, {"min_step", s.min_step}, {"max_step", s.max_step},
                                     {"steps_per_period", s.steps_per_period}, {"tolerance", s.tolerance},
-                                    {"special_tolerance", s.special_tolerance}, {"f_n", s.f_n}}},
+                                    {"special_tolerance", s.special_tolerance}, {"f_n", s.f_n},
+                                    {"start", s.start.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.start)}}},
                       {"points", r.points.size()},
                       {"complete", r.complete},
                       {"cut_off", r.cut_off},
                       {"covered", {r.covered[0], r.covered[1]}},
                       {"period_map_evaluations", r.period_map_evaluations},
                       {"folds", folds},
-                      {"period_doublings", doublings}};
+                      {"period_doublings", doublings},
+                      {"branch_points", branches}};
   if (r.folds.size() == 2) {
     const double lo = std::min(r.folds[0].value, r.folds[1].value), hi = std::max(r.folds[0].value, r.folds[1].value);
     j["bistable_range"] = {{s.parameter, {lo, hi}}};

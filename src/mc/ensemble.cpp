@@ -171,7 +171,18 @@ EscapeStatistics run_statistics(const EscapeProblem<S>& p, const EnsembleSetting
   return escape_statistics(run.trials, o);
 }
 
+template <class S>
+std::vector<DestinationStatistics> run_destinations(const EscapeProblem<S>& p, const EnsembleRun& run, double tail_start) {
+  std::vector<int> destination;
+  for (const TrialResult& r : run.trials)
+    destination.push_back(r.outcome == Outcome::escaped && r.point.size() == S::dim
+                              ? p.detector.reached(typename S::State(r.point))
+                              : -1);
+  return destination_statistics(run.trials, destination, p.to, tail_start);
+}
+
 #define ESCAPADE_INSTANTIATE(M)                                                                   \
+  template std::vector<DestinationStatistics> run_destinations<M>(const EscapeProblem<M>&, const EnsembleRun&, double); \
   template EscapeStatistics run_statistics<M>(const EscapeProblem<M>&, const EnsembleSettings&, const EnsembleRun&, \
                                               double);                                                             \
   template void validate<M>(const EnsembleSettings&, const M&);                                  \

@@ -14,14 +14,36 @@ namespace escapade {
 
 template <class S>
 nlohmann::json to_json(const EscapeProblem<S>& p) {
-  return {{"start", to_string(p.start)},
-          {"attractors", {{"high", to_json(p.attractors.high)}, {"low", to_json(p.attractors.low)}, {"saddle", to_json(p.attractors.saddle)}}},
+  nlohmann::json orbits = nlohmann::json::object();
+  for (const LandscapeOrbit<S>& o : p.landscape.orbits) orbits[o.name] = to_json(o.orbit);
+  nlohmann::json destinations = nlohmann::json::array();
+  for (std::size_t i = 0; i < p.to.size(); ++i)
+  {
+    const CaptureBall<S>& ball = p.detector.destinations[i];
+    nlohmann::json d = {{"name", p.to[i]},
+                        {"capture_center", vector_json(ball.center)},
+                        {"capture_radius", ball.radius},
+                        {"capture_check", to_json(p.capture_checks[i])}};
+    if (ball.per_plane()) {  // a disc in every (q_i, q_i') plane, by the displacement's name
+      nlohmann::json radii = nlohmann::json::object();
+      for (int q = 0; q < S::dof; ++q) radii[S::state_names[std::size_t(q)]] = ball.radii[std::size_t(q)];
+      d["capture_radii"] = radii;
+    }
+    destinations.push_back(d);
+  }
+  return {{"start", p.from},
+          {"to", p.to},
+          {"attractors", orbits},
+          {"landscape", to_json(p.landscape)},
           {"escape_criterion",
-           {{"rule", "first phase-0 section point inside the destination's capture ball (Euclidean, full state)"},
-            {"destination", to_string(p.start == StartAttractor::high ? StartAttractor::low : StartAttractor::high)},
-            {"capture_center", vector_json(p.detector.destination.center)},
-            {"capture_radius", p.detector.destination.radius},
+           {{"rule", S::dof == 1 ? "first phase-0 section point inside a destination's capture ball (Euclidean, full state)"
+                             : "first phase-0 section point inside a destination's capture set (every (q_i, q_i') "
+                               "plane within its capture_radii of the destination's section point)"},
+            {"destination", p.to.front()},
+            {"capture_center", vector_json(p.detector.destinations.front().center)},
+            {"capture_radius", p.detector.destinations.front().radius},
             {"capture_check", to_json(p.capture_check)},
+            {"destinations", destinations},
             {"divergence_bound", p.detector.divergence_bound}}}};
 }
 
@@ -37,7 +59,8 @@ nlohmann::json noise_settings(const EscapeProblem<S>& p, const EnsembleSettings&
           {"dt_eff", grid.dt},
           {"steps_per_period", grid.steps_per_period},
           {"seed", s.seed},
-          {"start", to_string(p.start)}};
+          {"start", p.from},
+          {"to", p.to}};
 }
 
 template <class S>
@@ -55,25 +78,30 @@ template <class S>
 nlohmann::json ensemble_summary(const EscapeProblem<S>& p, const EnsembleSettings& s, const EnsembleRun& run,
                                 double tail_start, double wall_seconds) {
   const EscapeStatistics stats = run_statistics(p, s, run, tail_start);
+  nlohmann::json destinations = nlohmann::json::array();
+  for (const DestinationStatistics& d : run_destinations(p, run, stats.rate.tail_start)) destinations.push_back(to_json(d));
   return {{"settings", run_settings(p, s, run.grid, stats.rate.tail_start)},
           {"problem", to_json(p)},
           {"statistics", to_json(stats)},
+          {"destinations", destinations},
           {"interrupted", run.cancelled},
           {"wall_seconds", wall_seconds}};
 }
 
 template <class S>
-Table trials_table(const std::vector<TrialResult>& trials) {
+Table trials_table(const EscapeProblem<S>& p, const std::vector<TrialResult>& trials) {
   Table t;
   t.columns.push_back({"trial", {}, {}, true});
   t.columns.push_back({"outcome", {}, {}, false});
   t.columns.push_back({"periods", {}, {}, true});
+  t.columns.push_back({"destination", {}, {}, false});
   for (const char* name : S::state_names) t.columns.push_back({name, {}, {}, false});
   for (const TrialResult& r : trials) {
     t.columns[0].numbers.push_back(r.trial);
     t.columns[1].strings.push_back(to_string(r.outcome));
     t.columns[2].numbers.push_back(double(r.periods));
-    for (int i = 0; i < S::dim; ++i) t.columns[std::size_t(3 + i)].numbers.push_back(i < r.point.size() ? r.point[i] : 0.0);
+    t.columns[3].strings.push_back(r.outcome == Outcome::escaped ? p.destination_of(r.point) : "");
+    for (int i = 0; i < S::dim; ++i) t.columns[std::size_t(4 + i)].numbers.push_back(i < r.point.size() ? r.point[i] : 0.0);
   }
   return t;
 }
@@ -111,7 +139,7 @@ nlohmann::json to_json(const TrialReplay<S>& r) {
   template nlohmann::json run_settings<M>(const EscapeProblem<M>&, const EnsembleSettings&, const StepGrid&, double); \
   template nlohmann::json ensemble_summary<M>(const EscapeProblem<M>&, const EnsembleSettings&, const EnsembleRun&,   \
                                               double, double);                                                       \
-  template Table trials_table<M>(const std::vector<TrialResult>&);                                                   \
+  template Table trials_table<M>(const EscapeProblem<M>&, const std::vector<TrialResult>&);                                                   \
   template nlohmann::json to_json<M>(const TrialReplay<M>&);
 ESCAPADE_MODELS(ESCAPADE_INSTANTIATE)
 #undef ESCAPADE_INSTANTIATE

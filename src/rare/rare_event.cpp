@@ -8,10 +8,13 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace escapade {
 
@@ -45,7 +48,9 @@ class SectionChain {
 
   SectionChain(const Stepper& stepper, const EscapeProblem<S>& problem, const Matrix& metric, double level, bool distance)
       : stepper_(stepper), problem_(problem), metric_(metric), level_(level), distance_(distance),
-        start_(problem.start_orbit().y0), span_((problem.detector.destination.center - start_).norm()) {}
+        start_(problem.start_orbit().y0) {
+    for (const CaptureBall<S>& b : problem.detector.destinations) span_.push_back((b.center - start_).norm());
+  }
 
   class Block {
    public:
@@ -65,12 +70,17 @@ class SectionChain {
     return 0.5 * d.dot(metric_ * d);
   }
   Region region(const State& y) const {
-    if (problem_.detector.destination.contains(y)) return Region::target;
+    if (problem_.detector.reached(y) >= 0) return Region::target;
     if (problem_.detector.diverged(y)) return Region::failed;
     return quadratic(y) < level_ ? Region::start : Region::none;
   }
+  // The distance score: 1 - d / span toward the nearest destination (relative to its distance from the start).
   double score(const State& y) const {
-    return distance_ ? 1.0 - (y - problem_.detector.destination.center).norm() / span_ : quadratic(y);
+    if (!distance_) return quadratic(y);
+    double best = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < span_.size(); ++i)
+      best = std::max(best, 1.0 - (y - problem_.detector.destinations[i].center).norm() / span_[i]);
+    return best;
   }
 
  private:
@@ -80,7 +90,7 @@ class SectionChain {
   double level_;
   bool distance_;
   State start_;
-  double span_;
+  std::vector<double> span_;
 };
 
 template <class S, class F>
@@ -165,7 +175,8 @@ RareEventResult<S> rare_event_rate(const EscapeProblem<S>& problem, const RareEv
     if (!done) r.covariance = direct_covariance(stepper, problem, s.sigma, s.ams.seed, r.burn_in);
     const auto metric = (r.covariance.inverse() / (s.sigma * s.sigma)).eval();
     const SectionChain<Stepper, S> chain(stepper, problem, metric, s.start_level, s.score == "distance");
-    r.saddle_quasipotential = chain.quadratic(problem.attractors.saddle.y0) * s.sigma * s.sigma;
+    if (const PeriodicOrbit<S>* saddle = problem.saddle())
+      r.saddle_quasipotential = chain.quadratic(saddle->y0) * s.sigma * s.sigma;
     r.ams = ams_rate(chain, a, progress, schedule);
   });
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

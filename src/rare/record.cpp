@@ -160,7 +160,7 @@ nlohmann::json rare_event_summary(const EscapeProblem<S>& p, const RareEventSett
            {{"rule", "section point with 1/2 dx^T Sigma^-1 dx < start_level sigma^2 around the start attractor"},
             {"covariance", matrix_json(r.covariance)},
             {"covariance_source", r.covariance_source},
-            {"saddle_quasipotential", r.saddle_quasipotential}}},
+            {"saddle_quasipotential", number(r.saddle_quasipotential)}}},
           {"rate", rate},
           {"probability", mean_json(r.ams.probability)},
           {"excursion_rate", mean_json(r.ams.excursion_rate)},

@@ -1,5 +1,6 @@
 #include "escapade/statistics/distributions.hpp"
 
+#include <boost/math/distributions/beta.hpp>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
@@ -42,6 +43,15 @@ double student_t_quantile(double p, double dof) {
   if (p == 0.0) return -infinity;
   if (p == 1.0) return infinity;
   return boost::math::quantile(boost::math::students_t_distribution<double>(dof), p);
+}
+
+double beta_quantile(double p, double a, double b) {
+  require_probability(p, "beta_quantile");
+  require_dof(a, "beta_quantile");
+  require_dof(b, "beta_quantile");
+  if (p == 0.0) return 0.0;
+  if (p == 1.0) return 1.0;
+  return boost::math::quantile(boost::math::beta_distribution<double>(a, b), p);
 }
 
 }  // namespace escapade

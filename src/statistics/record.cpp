@@ -51,4 +51,14 @@ nlohmann::json to_json(const BarrierFit& f) {
           {"fit", "weighted least squares of log lambda = log C - U / sigma^2, se(log lambda) = 1 / sqrt(events)"}};
 }
 
+nlohmann::json to_json(const DestinationStatistics& d) {
+  return {{"name", d.name},
+          {"escaped", d.escaped},
+          {"share", number(d.share)},
+          {"share_lower", number(d.share_lower)},
+          {"share_upper", number(d.share_upper)},
+          {"escape_rate", to_json(d.rate)},
+          {"cumulative_incidence", {{"time", d.time}, {"incidence", d.incidence}}}};
+}
+
 }  // namespace escapade

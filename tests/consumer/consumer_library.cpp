@@ -7,7 +7,7 @@
 
 int main() {
   const escapade::EscapeProblem<escapade::Duffing> problem =
-      escapade::make_escape_problem(escapade::Duffing{}, escapade::StartAttractor::high);
+      escapade::make_escape_problem(escapade::Duffing{});
   escapade::EnsembleSettings s;
   s.sigma = 0.02;
   s.dt = 1e-3;

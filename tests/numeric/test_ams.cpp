@@ -191,7 +191,7 @@ double standard_error(double lower, double upper) { return (upper - lower) / (2.
 }  // namespace
 
 TEST_CASE("Splitting agrees with direct Monte Carlo high to low at Omega = 0.9 and sigma = 0.004", "[rare]") {
-  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, StartAttractor::high);
+  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{});
   EnsembleSettings mc;
   mc.sigma = 0.004;
   mc.trials = 400;
@@ -211,7 +211,7 @@ TEST_CASE("Splitting agrees with direct Monte Carlo high to low at Omega = 0.9 a
 }
 
 TEST_CASE("Two score functions give the same rate at sigma = 0.002 out of direct Monte Carlo reach", "[rare]") {
-  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, StartAttractor::high);
+  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{});
   const RareEventResult<Duffing> q = rare_event_rate(p, splitting(0.002, "quasipotential", 200, 10));
   const RareEventResult<Duffing> d = rare_event_rate(p, splitting(0.002, "distance", 200, 10));
   const double se = std::hypot(q.ams.rate.standard_error, d.ams.rate.standard_error);

@@ -5,6 +5,7 @@
 #include "escapade/io/npy.hpp"
 #include "escapade/core/orbit/attractors.hpp"
 #include "escapade/orbit/cvodes_period_map.hpp"
+#include "escapade/models/duffing_array.hpp"
 #include "escapade/core/rng/normal_stream.hpp"
 
 #include <catch2/catch.hpp>
@@ -326,4 +327,40 @@ TEST_CASE("npy: the header parses back and the payload has the array's length", 
     CHECK_THROWS_AS(write_npy(out, std::vector<std::uint8_t>(6), {2, 4}), std::invalid_argument);
     CHECK(out.str().empty());
   }
+}
+
+TEST_CASE("Two uncoupled beams' slice through LH is the single beam's basins, beam by beam", "[basins][array]") {
+  // Beam 1 held on the low orbit and kappa = 0: a point (x2, v2) of the slice goes where the single
+  // beam from (x, v) goes (high -> LH, low -> LL), the same RK4 on the same grid.
+  BasinSettings s;
+  s.nx = s.nv = 41;
+  s.max_periods = 4000;
+  const Basins one = compute_basins(Duffing{}, s);
+  DuffingArray2 pair;
+  pair.kappa = 0.0;
+  BasinSettings slice = s;
+  slice.x_axis = "x2";
+  slice.v_axis = "v2";
+  slice.through = "LH";
+  const BasinResult<DuffingArray2> two = compute_basins(pair, slice);
+  CHECK(two.x_index == 1);
+  CHECK(two.v_index == 3);
+  std::map<std::string, std::string> as = {{"high", "LH"}, {"low", "LL"}, {"diverged", "diverged"}};
+  auto name = [](const auto& r, std::uint8_t label) {
+    return label < r.attractors.size() ? r.attractors[label].name
+                                        : std::string(label == r.diverged_label() ? "diverged" : "undetermined");
+  };
+  int compared = 0;
+  for (int i = 0; i < s.nv; ++i)
+    for (int j = 0; j < s.nx; ++j) {
+      const std::string a = name(one, one.label(i, j)), b = name(two, two.label(i, j));
+      if (a == "undetermined" || b == "undetermined") continue;
+      INFO("point (" << i << ", " << j << "): single beam " << a << ", pair " << b);
+      CHECK(as.at(a) == b);
+      ++compared;
+    }
+  CHECK(compared > 41 * 41 * 95 / 100);
+  // A coordinate the model lacks is named with the ones it has.
+  slice.x_axis = "x3";
+  CHECK_THROWS_WITH(compute_basins(pair, slice), Catch::Contains("no coordinate 'x3' (duffing_array2 has x1, x2, v1, v2)"));
 }

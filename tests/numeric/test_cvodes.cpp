@@ -2,6 +2,7 @@
 // the linear oscillator's exact orbit, Liouville's formula, d y / d Omega against finite
 // differences, and the plain flow against the period map.
 #include "escapade/core/orbit/attractors.hpp"
+#include "escapade/models/duffing.hpp"
 #include "escapade/orbit/cvodes_period_map.hpp"
 
 #include <catch2/catch.hpp>
@@ -90,7 +91,7 @@ TEST_CASE("d y / d Omega and d y / d y0 agree with central finite differences", 
                         Case{0.95, State(0.4, -0.2), 2.5, 2}, Case{0.85, State(0.05, 0.0), 0.0, 3}}) {
     INFO("Omega " << c.Omega << ", y0 (" << c.y0.transpose() << "), phase " << c.phase << ", periods " << c.periods);
     const Duffing m = paper_model(c.Omega);
-    const CvodesFlow f = cvodes_period_map(m, c.y0, c.phase, c.periods, true);
+    const CvodesFlow<Duffing> f = cvodes_period_map(m, c.y0, c.phase, c.periods, true);
     auto end = [&](double Omega, const State& y0) {
       return cvodes_period_map(paper_model(Omega), y0, c.phase, c.periods).y;
     };
@@ -103,7 +104,7 @@ TEST_CASE("d y / d Omega and d y / d y0 agree with central finite differences", 
     }
     CHECK((f.phi - fd_phi).norm() < 1e-6 * f.phi.norm());
     // Asking for d_omega does not change the map or its monodromy beyond the tolerances.
-    const CvodesFlow plain = cvodes_period_map(m, c.y0, c.phase, c.periods);
+    const CvodesFlow<Duffing> plain = cvodes_period_map(m, c.y0, c.phase, c.periods);
     CHECK((plain.y - f.y).norm() < 1e-10);
     CHECK((plain.phi - f.phi).norm() < 1e-9 * f.phi.norm());
     CHECK(std::isnan(plain.d_omega[0]));

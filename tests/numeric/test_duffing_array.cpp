@@ -1,14 +1,18 @@
 // Arrays of coupled beams against what is known independently: uncoupled (kappa = 0) their period-1
 // orbits are the products of the single beam's, with its multipliers; coupled, the two localised
 // orbits of two identical beams are mirror images; the Jacobian is the rates' derivative and the
-// linear part the model's linear terms; the noise has the asked variance and correlation.
+// linear part the model's linear terms; the noise has the asked variance and correlation; a second
+// integrator (CVODES, adaptive and error-controlled) finds every orbit again with its multipliers.
 #include "escapade/core/orbit/attractors.hpp"
 #include "escapade/models/duffing_array.hpp"
 #include "escapade/core/orbit/landscape.hpp"
+#include "escapade/orbit/cvodes_period_map.hpp"
+#include "escapade/continuation/frequency_response.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <complex>
 #include <vector>
 
@@ -183,4 +187,66 @@ TEST_CASE("The landscape names every orbit and checks that none is missing", "[m
     CHECK(l.at("SS").index == 1);
     CHECK(l.complete);
   }
+}
+
+TEST_CASE("CVODES finds every orbit of two and three coupled beams again, with the same multipliers", "[models][array][cvodes]") {
+  auto confirm = [](const auto& model) {
+    const auto orbits = find_period_one_orbits(model);
+    REQUIRE(!orbits.empty());
+    for (const auto& rk4 : orbits) {
+      // From a guess off the RK4 orbit: CVODES's own Newton must come back to it.
+      auto guess = rk4.y0;
+      guess[0] += 2e-3;
+      guess[model.dof] -= 1e-3;
+      const auto cv = shoot_cvodes(model, guess);
+      REQUIRE(cv);
+      CHECK((cv->y0 - rk4.y0).norm() < 1e-8);
+      CHECK(cv->stability == rk4.stability);
+      const std::vector<double> a = moduli(cv->multipliers), b = moduli(rk4.multipliers);
+      for (std::size_t i = 0; i < a.size(); ++i) CHECK(std::fabs(a[i] - b[i]) < 1e-7);
+      // Liouville: det M = exp(-N eta T) for N beams of linear damping eta.
+      CHECK(std::fabs(cv->monodromy.determinant() - std::exp(-model.dof * model.eta * period(model))) < 1e-9);
+    }
+  };
+  confirm(DuffingArray2{});
+  DuffingArray3 three;
+  three.kappa = 0.02;
+  confirm(three);
+}
+
+TEST_CASE("Continuation in kappa from HH meets its pitchfork where a bisection on its multiplier puts it", "[models][array][continuation]") {
+  // Two identical beams: HH's real multiplier passes +1 at a symmetry-breaking pitchfork, the
+  // parameter going on (no fold). Second method: bisection in kappa on the largest multiplier of
+  // the in-phase high orbit (x1 = x2, v1 = v2, the larger amplitude: near the pitchfork the
+  // asymmetric saddles HS, SH come close to it, so it is told by its symmetry, not its name).
+  auto hh_largest = [](double kappa) {
+    DuffingArray2 a;
+    a.kappa = kappa;
+    const PeriodicOrbit<DuffingArray2>* hh = nullptr;
+    const auto orbits = find_period_one_orbits(a);
+    for (const auto& o : orbits)
+      if (std::fabs(o.y0[0] - o.y0[1]) < 1e-8 && std::fabs(o.y0[2] - o.y0[3]) < 1e-8 && (!hh || o.amplitude > hh->amplitude))
+        hh = &o;
+    REQUIRE(hh);
+    return std::abs(hh->multipliers[0]);
+  };
+  double lo = 0.0, hi = 0.005;
+  REQUIRE(hh_largest(lo) < 1.0);
+  REQUIRE(hh_largest(hi) > 1.0);
+  while (hi - lo > 1e-7) (hh_largest(0.5 * (lo + hi)) > 1.0 ? hi : lo) = 0.5 * (lo + hi);
+  DuffingArray2 a;
+  a.kappa = 0.0;
+  ContinuationSettings s;
+  s.parameter = "kappa";
+  s.lower = 0.0;
+  s.upper = 0.005;
+  s.start = "HH";
+  const FrequencyResponse<DuffingArray2> r = continue_frequency_response(a, s);
+  REQUIRE(r.branch_points.size() == 1);
+  CHECK(r.folds.empty());
+  CHECK(std::fabs(r.branch_points[0].value - 0.5 * (lo + hi)) < 1e-5);
+  // The branch is HH's: both beams high and equal at the branch point.
+  const auto& y = r.branch_points[0].orbit.y0;
+  CHECK(std::fabs(y[0] - y[1]) < 1e-8);
+  CHECK(r.branch_points[0].orbit.amplitude > 0.7);
 }

@@ -1,5 +1,6 @@
 // The Monte Carlo escape engine: reproducibility (threads, replay), the safety of the escape
 // criterion, and the escape-time distribution against an independent implementation's figure.
+#include <string>
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/statistics/summary.hpp"
 #include "escapade/models/duffing.hpp"
@@ -25,7 +26,7 @@ EnsembleSettings quick(double sigma, std::uint32_t trials, std::int64_t periods)
 }  // namespace
 
 TEST_CASE("The same seed gives bitwise-identical trials with 1 and 2 threads", "[mc]") {
-  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, StartAttractor::high);
+  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{});
   EnsembleSettings s = quick(0.012, 37, 120);  // 37: the last block is partly filled
   s.threads = 1;
   const EnsembleRun one = run_ensemble(p, s);
@@ -46,7 +47,7 @@ TEST_CASE("The same seed gives bitwise-identical trials with 1 and 2 threads", "
 }
 
 TEST_CASE("A replayed trial matches its row in the ensemble", "[mc]") {
-  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, StartAttractor::high);
+  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{});
   EnsembleSettings s = quick(0.012, 40, 120);
   s.first_trial = 1000;
   const EnsembleRun run = run_ensemble(p, s);
@@ -64,11 +65,11 @@ TEST_CASE("A replayed trial matches its row in the ensemble", "[mc]") {
 }
 
 TEST_CASE("Every state declared escaped goes on to the destination under the noise-free flow", "[mc]") {
-  for (StartAttractor start : {StartAttractor::high, StartAttractor::low}) {
-    const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, start);
+  for (const std::string start : {"high", "low"}) {
+    const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, {start});
     REQUIRE(p.capture_check.safe);
     // Low -> high needs much more noise (its barrier is about 67 times higher).
-    EnsembleSettings s = quick(start == StartAttractor::high ? 0.012 : 0.06, 128, 300);
+    EnsembleSettings s = quick(start == "high" ? 0.012 : 0.06, 128, 300);
     const EnsembleRun run = run_ensemble(p, s);
     int escaped = 0;
     for (const TrialResult& t : run.trials) {
@@ -82,7 +83,7 @@ TEST_CASE("Every state declared escaped goes on to the destination under the noi
 }
 
 TEST_CASE("Strong noise makes trials run away: diverged, with a finite last point", "[mc]") {
-  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, StartAttractor::high);
+  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{});
   const EnsembleRun run = run_ensemble(p, quick(0.15, 32, 200));
   int diverged = 0;
   for (const TrialResult& t : run.trials) {
@@ -110,7 +111,7 @@ TEST_CASE("A capture ball reaching past the basin boundary is reported unsafe", 
 }
 
 TEST_CASE("Omega without bistability is refused", "[mc]") {
-  CHECK_THROWS_AS(make_escape_problem(Duffing{{0.009, 1.0, -0.48, 0.007, 0.7}}, StartAttractor::high),
+  CHECK_THROWS_AS(make_escape_problem(Duffing{{0.009, 1.0, -0.48, 0.007, 0.7}}),
                   std::invalid_argument);
 }
 
@@ -118,7 +119,7 @@ TEST_CASE("Median escape at sigma = 0.008 agrees with an independent implementat
   // Reference: an independent implementation with capture radius 0.3 around the low attractor,
   // dt = 1e-4, 400 trials: median 92 periods, 95% interval 86 to 101. Both medians carry sampling
   // error; they must agree within the two intervals combined in quadrature.
-  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, StartAttractor::high, 0.3);
+  const EscapeProblem<Duffing> p = make_escape_problem(Duffing{}, {"high", {}, 0.3});
   REQUIRE(p.capture_check.safe);
   EnsembleSettings s;
   s.sigma = 0.008;

@@ -444,13 +444,18 @@ TEST_CASE("Helmholtz, the README's added model: the linear limit is the closed-f
   }
   SECTION("the defaults: two stable orbits in the well and a saddle between, each a fixed point of a finer flow") {
     const Helmholtz m;
-    const EscapeProblem<Helmholtz> p = make_escape_problem(m, StartAttractor::high);
-    const auto& a = p.attractors;
-    CHECK(a.high.amplitude > a.saddle.amplitude);
-    CHECK(a.saddle.amplitude > a.low.amplitude);
-    CHECK(a.saddle.stability == Stability::saddle);
-    CHECK(a.high.max_abs_x < m.barrier());  // both inside the well
-    for (const PeriodicOrbit<Helmholtz>* o : {&a.high, &a.low, &a.saddle})
+    const EscapeProblem<Helmholtz> p = make_escape_problem(m);
+    const PeriodicOrbit<Helmholtz>& high = p.landscape.at("high").orbit;
+    const PeriodicOrbit<Helmholtz>& low = p.landscape.at("low").orbit;
+    const PeriodicOrbit<Helmholtz>& saddle = p.landscape.at("saddle").orbit;
+    CHECK(p.from == "high");
+    CHECK(p.to == std::vector<std::string>{"low"});
+    CHECK(p.saddle() == &saddle);
+    CHECK(high.amplitude > saddle.amplitude);
+    CHECK(saddle.amplitude > low.amplitude);
+    CHECK(saddle.stability == Stability::saddle);
+    CHECK(high.max_abs_x < m.barrier());  // both inside the well
+    for (const PeriodicOrbit<Helmholtz>* o : {&high, &low, &saddle})
       CHECK((flow(m, o->y0, 0.0, 1, 8192) - o->y0).norm() < 1e-10);
     CHECK(p.capture_check.safe);
   }

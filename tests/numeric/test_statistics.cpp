@@ -3,6 +3,7 @@
 // escape times. The simulated data come from Philox words, so they are the same on every standard
 // library.
 #include "escapade/statistics/barrier_fit.hpp"
+#include "escapade/statistics/destinations.hpp"
 #include "escapade/statistics/distributions.hpp"
 #include "escapade/statistics/summary.hpp"
 
@@ -461,4 +462,82 @@ TEST_CASE("fit_barrier recovers the line log lambda = log C - U / sigma^2", "[st
     CHECK_THROWS_AS(fit_barrier({0.003, 0.004}, std::vector<double>{0.0, 2e-3}, std::vector<double>{0.1, 0.1}),
                     std::invalid_argument);
   }
+}
+
+TEST_CASE("beta_quantile against closed forms", "[statistics]") {
+  // Beta(a, 1): F(x) = x^a; Beta(1, b): F(x) = 1 - (1 - x)^b; Beta(2, 2): F(x) = 3x^2 - 2x^3.
+  for (double p : {0.025, 0.3, 0.5, 0.975}) {
+    CHECK(beta_quantile(p, 3.0, 1.0) == Approx(std::pow(p, 1.0 / 3.0)).epsilon(1e-12));
+    CHECK(beta_quantile(p, 1.0, 7.0) == Approx(1.0 - std::pow(1.0 - p, 1.0 / 7.0)).epsilon(1e-12));
+    const double x = beta_quantile(p, 2.0, 2.0);
+    CHECK(3.0 * x * x - 2.0 * x * x * x == Approx(p).epsilon(1e-12));
+  }
+  CHECK(beta_quantile(0.0, 2.0, 3.0) == 0.0);
+  CHECK(beta_quantile(1.0, 2.0, 3.0) == 1.0);
+  CHECK_THROWS_AS(beta_quantile(0.5, 0.0, 1.0), std::invalid_argument);
+}
+
+TEST_CASE("destination_statistics on a hand-worked sample of two destinations", "[statistics]") {
+  // The escapes of hand_sample() (periods 5, 2, 3, 8, 2, 5 in trial order) go to A, B, A, B, A, B.
+  const std::vector<TrialResult> trials = hand_sample();
+  const std::vector<int> to = {0, -1, 1, -1, 0, -1, 1, -1, 0, 1};
+  const std::vector<DestinationStatistics> d = destination_statistics(trials, to, {"A", "B"}, 0.0);
+  REQUIRE(d.size() == 2);
+  CHECK(d[0].name == "A");
+  CHECK(d[0].escaped == 3);
+  CHECK(d[1].escaped == 3);
+  // Clopper-Pearson for 3 of 6 at 95%: [0.11812, 0.88188] (the beta quantiles' definition).
+  CHECK(d[0].share == 0.5);
+  CHECK(d[0].share_lower == Approx(0.118117).epsilon(1e-5));
+  CHECK(d[0].share_upper == Approx(0.881883).epsilon(1e-5));
+  // The rates share the total's exposure, so they add up to it.
+  const RateEstimate total = exponential_tail_rate(trials, 0.0);
+  CHECK(d[0].rate.exposure == total.exposure);
+  CHECK(d[0].rate.events + d[1].rate.events == total.events);
+  CHECK(d[0].rate.rate + d[1].rate.rate == Approx(total.rate).epsilon(1e-14));
+  // Aalen-Johansen by hand: periods 2 (A, B of 10 at risk), 3 (A of 7), 5 (A, B of 5), 8 (B of 1).
+  CHECK(d[0].time == std::vector<double>{2, 3, 5, 8});
+  const std::vector<double> a = {0.1, 0.1 + 0.8 / 7, 0.1 + 0.8 / 7 + 0.8 * 6 / 7 / 5, 0.1 + 0.8 / 7 + 0.8 * 6 / 7 / 5};
+  const std::vector<double> b = {0.1, 0.1, 0.1 + 0.8 * 6 / 7 / 5, 0.1 + 0.8 * 6 / 7 / 5 + 0.8 * 6 / 7 * 3 / 5};
+  for (std::size_t k = 0; k < 4; ++k) {
+    CHECK(d[0].incidence[k] == Approx(a[k]).epsilon(1e-12));
+    CHECK(d[1].incidence[k] == Approx(b[k]).epsilon(1e-12));
+  }
+  // A second method: the incidences and the Kaplan-Meier survival add up to 1 at every escape period.
+  const SurvivalCurve km = kaplan_meier(trials);
+  for (std::size_t k = 0; k < km.time.size(); ++k) {
+    const auto at = std::find(d[0].time.begin(), d[0].time.end(), km.time[k]);
+    if (at == d[0].time.end()) continue;
+    const std::size_t j = std::size_t(at - d[0].time.begin());
+    CHECK(d[0].incidence[j] + d[1].incidence[j] + km.survival[k] == Approx(1.0).epsilon(1e-12));
+  }
+  CHECK_THROWS_AS(destination_statistics(trials, {0, -1}, {"A", "B"}, 0.0), std::invalid_argument);
+  std::vector<int> unnamed = to;
+  unnamed[0] = -1;  // an escaped trial with no destination
+  CHECK_THROWS_AS(destination_statistics(trials, unnamed, {"A", "B"}, 0.0), std::invalid_argument);
+}
+
+TEST_CASE("destination_statistics recovers the shares and rates of competing exponential escapes", "[statistics]") {
+  // Escape after Exp(lambda) periods, to B with probability 3/4: the rate to B is 3/4 of the total hazard.
+  const double lambda = 0.02, hazard = 1.0 - std::exp(-lambda), to_b = 0.75;
+  std::vector<TrialResult> trials = exponential_trials(4000, lambda, 1000, 11, 0);
+  TestUniforms coin(12, 0);
+  std::vector<int> to;
+  for (const TrialResult& t : trials) {
+    const bool b = coin.next() < to_b;
+    to.push_back(t.outcome == Outcome::escaped ? (b ? 1 : 0) : -1);
+  }
+  const std::vector<DestinationStatistics> d = destination_statistics(trials, to, {"A", "B"}, 0.0);
+  const int n = d[0].escaped + d[1].escaped;
+  REQUIRE(n > 3900);
+  CHECK(std::fabs(d[1].share - to_b) < 3.3 * std::sqrt(to_b * (1.0 - to_b) / n));
+  CHECK(d[1].share_lower < to_b);
+  CHECK(to_b < d[1].share_upper);
+  for (int j : {0, 1}) {
+    const double expected = hazard * (j == 1 ? to_b : 1.0 - to_b);
+    const RateEstimate& r = d[std::size_t(j)].rate;
+    CHECK(std::fabs(r.rate - expected) < 3.3 * r.rate / std::sqrt(double(r.events)));
+  }
+  // Far past every escape the incidences are the shares.
+  CHECK(d[1].incidence.back() == Approx(d[1].share).epsilon(1e-12));
 }

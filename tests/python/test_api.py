@@ -49,8 +49,11 @@ def test_result_objects_are_dicts_with_a_summary_and_attributes_at_every_level(r
 
 def test_the_trials_table_is_columns_of_numpy_arrays(run):
     t = run["trials"]
-    assert list(t) == ["trial", "outcome", "periods", "x", "v"]
+    assert list(t) == ["trial", "outcome", "periods", "destination", "x", "v"]
     assert t["periods"].dtype == np.int64 and t["x"].dtype == np.float64
+    # From high the one destination is low: named on every escaped trial, empty on the others.
+    assert list(np.unique(t["destination"][t["outcome"] == "escaped"])) == ["low"]
+    assert set(t["destination"][t["outcome"] != "escaped"]) <= {""}
     np.testing.assert_array_equal(t["trial"], np.arange(48))
     # One outcome encoding, the CSV's: strings, compared elementwise.
     assert set(np.unique(t["outcome"])) <= set(escapade.OUTCOMES)
@@ -105,6 +108,10 @@ def _same(a, b, path=""):
         assert isinstance(b, dict) and set(a) == set(b), (path, sorted(set(a) ^ set(b)))
         for k in a:
             _same(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, (list, tuple)) and any(isinstance(x, dict) for x in a):  # records, one by one
+        assert isinstance(b, (list, tuple)) and len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            _same(x, y, f"{path}[{i}]")
     elif isinstance(a, (list, tuple, np.ndarray)):
         a, b = np.asarray(a, dtype=object if np.asarray(a).dtype == object else None), np.asarray(b)
         assert a.shape == b.shape, path

@@ -70,3 +70,34 @@ def test_scipy_agrees_on_sampled_points(basin):
         checked += 1
         assert label == basin["labels"][i, j], (i, j)
     assert checked >= 35
+
+
+def test_two_beams_slice_through_an_attractor_names_its_attractors():
+    # Uncoupled, beam 1 held at low: the slice (x2, v2) through LH holds LL's and LH's basins only,
+    # in the single beam's proportions on the same grid (the C++ test compares them point by point).
+    pair = escapade.basins(escapade.DuffingArray2(kappa=0.0), nx=31, nv=31, x_axis="x2", v_axis="v2", through="LH",
+                           max_periods=3000)
+    one = escapade.basins(escapade.Duffing(), nx=31, nv=31, max_periods=3000)
+    s = pair["settings"]
+    assert (s["x_axis"], s["v_axis"], s["through"]) == ("x2", "v2", "LH")
+    assert s["base_point"][0] == pytest.approx(escapade.landscape(escapade.DuffingArray2(kappa=0.0))["orbits"][0]
+                                               ["section_point"][0], abs=1e-9)  # x1 = LL's = LH's beam 1
+    f, g = pair["fractions"], one["fractions"]
+    assert f["LH"] == pytest.approx(g["high"], abs=3 / 961) and f["LL"] == pytest.approx(g["low"], abs=3 / 961)
+    assert f["HL"] == f["HH"] == 0.0
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--axes", "x3", "v3"], "no coordinate 'x3' (duffing_array2 has x1, x2, v1, v2)"),
+    (["--axes", "x1", "x1"], "two different coordinates"),
+    (["--through", "XX"], "no orbit named 'XX'"),
+    (["--at", "x1=abc"], "--at takes NAME=VALUE"),
+    (["--at", "z=0.1"], "no coordinate 'z'"),
+])
+def test_a_slice_the_model_lacks_is_one_line_naming_what_exists(tmp_path, args, message):
+    r = subprocess.run([str(ROOT / "build" / "basins"), "--system", "duffing_array2", "--nx", "5", "--nv", "5", *args,
+                        "--out-prefix", str(tmp_path / "b")], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and message in lines[0], r.stderr
+    assert list(tmp_path.iterdir()) == []

@@ -45,8 +45,8 @@ def test_multipliers_match_a_finite_difference_monodromy(paper_model):
     np.testing.assert_allclose(complex_multipliers(saddle), expected, atol=1e-6)
 
 
-def test_no_bistability_is_a_value_error():
-    with pytest.raises(ValueError, match="no bistability"):
+def test_a_single_attractor_is_a_value_error():
+    with pytest.raises(ValueError, match="no other attractor to escape to"):
         escapade.attractors(escapade.Duffing(Omega=0.7))
 
 

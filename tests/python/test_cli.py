@@ -33,7 +33,10 @@ def test_help_lists_every_parameter(escape_mc):
     (["--sigma", "nan"], "sigma"),
     (["--trials", "0"], "trials"),
     (["--dt", "100"], "dt"),
-    (["--Omega", "0.7"], "no bistability"),
+    (["--Omega", "0.7"], "no other attractor to escape to"),
+    (["--from", "HL"], "the start 'HL' is not a stable orbit of duffing: Omega = 0.9 has 2 stable period-1 orbits (low, high)"),
+    (["--to", "high"], "the destination 'high' is the start attractor"),
+    (["--to", "saddle"], "the destination 'saddle' is not a stable orbit"),
     (["--start", "middle"], "start"),
     (["--sigma", "abc"], "sigma"),
 ])

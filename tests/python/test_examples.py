@@ -1,8 +1,9 @@
 """The examples/ scripts at small sizes, each checked for the physics it shows: the median escape
 falls as sigma rises (by more than its 95% intervals), the hardening beam's continued folds sit on
 single-term harmonic balance's, a slow Ornstein-Uhlenbeck force escapes less than white noise
-of the same sigma while a fast one matches it, and the calibration of a synthetic experiment
-recovers the gain it was made with."""
+of the same sigma while a fast one matches it, the calibration of a synthetic experiment
+recovers the gain it was made with, and two coupled beams' pitchfork sits where the orbit count
+changes."""
 import json
 import subprocess
 import sys
@@ -77,3 +78,24 @@ def test_experiment_calibration_recovers_the_gain_it_was_made_with(tmp_path):
     assert st["offsets"] and sorted(st["offsets"])[len(st["offsets"]) // 2] <= 0
     for name in ("experiment.json", "calibration.json", "experiment_median_escape.png", "experiment_trial.png"):
         assert (tmp_path / "experiment_calibration" / name).is_file(), name
+
+
+def test_coupled_beams_pitchfork_sits_between_the_orbit_counts(tmp_path):
+    import escapade
+
+    rec = run("coupled_beams", tmp_path, "--kappa", 0.05)
+    uncoupled, coupled = rec["landscapes"]["kappa=0"], rec["landscapes"]["kappa=0.05"]
+    assert len(uncoupled["orbits"]) == 9 and len(uncoupled["stable"]) == 4 and uncoupled["complete"]
+    assert sorted(coupled["stable"]) == ["HL", "LH", "LL"] and coupled["complete"]
+    # A second method for the bisection on HH's multiplier: the pitchfork takes two saddles into HH,
+    # so the orbit count falls from 9 to 7 across it.
+    k = rec["pitchfork_kappa"]
+    assert 0.0 < k < 0.05
+    # A third: continuation of HH's branch in kappa reports one branch point, at the bisection's kappa.
+    assert len(rec["branch_points_kappa"]) == 1 and rec["branch_points_kappa"][0] == pytest.approx(k, abs=2e-5)
+    below = escapade.landscape(escapade.DuffingArray2(kappa=k - 2e-4))
+    above = escapade.landscape(escapade.DuffingArray2(kappa=k + 2e-4))
+    # (counted, not named: this close to the pitchfork the saddles HS, SH are near enough to HH for
+    # the per-beam naming to mix them up)
+    assert len(below["orbits"]) == 9 and len(below["stable"]) == 4 and below["complete"]
+    assert len(above["orbits"]) == 7 and len(above["stable"]) == 3 and above["complete"]

@@ -74,7 +74,10 @@ def test_command_writes_the_same_record(escape_rate, tmp_path, quick_result):
     (["--kill", "40"], "kill"),
     (["--replicas", "abc"], "replicas"),
     (["--start-level", "-1"], "level"),
-    (["--Omega", "0.7"], "no bistability"),
+    (["--Omega", "0.7"], "no other attractor to escape to"),
+    (["--from", "HL"], "the start 'HL' is not a stable orbit of duffing: Omega = 0.9 has 2 stable period-1 orbits (low, high)"),
+    (["--to", "high"], "the destination 'high' is the start attractor"),
+    (["--to", "saddle"], "the destination 'saddle' is not a stable orbit"),
 ])
 def test_bad_input_is_one_line_and_exit_code_2(escape_rate, tmp_path, args, message):
     out = tmp_path / "rate.json"

@@ -1,7 +1,8 @@
 #pragma once
 // Basins of attraction of the noise-free forced oscillator on one Poincare section: every point
-// of a grid in (x, v) at the section phase theta = Omega t0 mod 2 pi (for a system with more
-// state, the slice (q_0, q_0') with every other component 0) is followed under the flow,
+// of a grid on a two-dimensional slice of the section at phase theta = Omega t0 mod 2 pi (by
+// default (q_0, q_0'); any two coordinates by name, the others fixed: at 0 for one degree of
+// freedom, through an attractor's section point for several) is followed under the flow,
 // one forcing period at a time, until its section point falls into a stable periodic orbit's
 // capture ball (a safe ball: the flow carries all of it to the orbit), runs away past the
 // divergence bound, or reaches the period limit undecided.
@@ -31,13 +32,18 @@ struct BasinSettings {
   int steps_per_period = 128;    // fixed RK4 steps per forcing period
   double divergence_bound = 10.0;  // |x| at a section crossing past which (or not finite) a point diverged
   int threads = 0;               // OpenMP threads; 0: omp_get_max_threads()
+  // The slice: the grid's two coordinates by their state names (empty: q_0 and q_0'); the others
+  // at the section point of the orbit named `through` (empty: 0 for one degree of freedom, the
+  // first stable orbit for several), then single coordinates set by `at` (name, value).
+  std::string x_axis, v_axis, through;
+  std::vector<std::pair<std::string, double>> at;
 };
 
 template <class S>
 struct BasinAttractor {
   typename S::State section_point;           // the orbit's point on the section at the settings' phase
   double capture_radius = 0.0;   // radius of its safe capture ball around section_point
-  std::string name;              // "high"/"low" for two orbits, else "attractor0", "attractor1", ...
+  std::string name;              // "high"/"low" for two orbits, else "attractor0", ...; several dof: the landscape's (HL)
   // The orbit's phase-0 point and the check of its capture ball (64 sample points, 600 periods
   // at 256 RK4 steps from the section; safe when all end within 1e-3 of the orbit).
   typename S::State phase0_point;
@@ -50,6 +56,9 @@ struct BasinResult {
   BasinSettings settings;        // as given, phase as given
   double section_phase = 0.0;    // settings.phase reduced to [0, 2 pi); the section is t = section_phase / Omega mod T
   std::vector<double> x, v;      // axes: x[j] = ((nx-1-j) x_min + j x_max)/(nx-1), same for v
+  int x_index = 0, v_index = S::dof;  // the slice's coordinates in the state
+  typename S::State base = S::State::Zero();  // the section point a grid point's other coordinates come from
+  std::string through;                // the orbit the slice passes through ("" when none)
   // nv rows x nx columns, row-major, row i = v[i], column j = x[j]. Label a < attractors.size():
   // captured by attractors[a]; attractors.size(): diverged; attractors.size() + 1: undetermined.
   std::vector<std::uint8_t> labels;
@@ -74,7 +83,8 @@ struct BasinResult {
 };
 
 // Throws std::invalid_argument on bad settings (nx or nv < 2, an empty or inverted box, a
-// non-positive step count, period limit or bound, threads outside 0 .. 4096) and on an empty
+// non-positive step count, period limit or bound, threads outside 0 .. 4096, a slice coordinate
+// or orbit the model lacks, named with what exists) and on an empty
 // orbit list, one not stable, two that coincide, or more than 250. The capture ball of each orbit
 // starts at half the distance to the nearest other orbit on the section: the other orbits given
 // and every period-1 orbit on the continued curve at this Omega (the saddles between them), and
@@ -94,8 +104,10 @@ template <class S>
 BasinResult<S> compute_basins(const S& model, const BasinSettings& settings, Progress* progress = nullptr);
 
 // The settings' checks alone (the same std::invalid_argument messages), for a command line to
-// fail before its outputs are opened.
+// fail before its outputs are opened; check_slice adds the slice's coordinate names for a model.
 void validate(const BasinSettings& settings);
+template <class S>
+void check_slice(const BasinSettings& settings, const S& model);
 
 // The orbit's point at time t (t >= 0) from its phase-0 point: fixed-step RK4 at `steps_per_period`
 // steps per period (at least one step).

@@ -23,6 +23,7 @@ struct ContinuationSettings {
   double tolerance = 1e-11;           // on |P(y0) - y0|
   double special_tolerance = 1e-10;   // on p at folds and period doublings
   double f_n = default_f_n;           // natural frequency in Hz: f = Omega f_n
+  std::string start;                  // the orbit at `lower` to start from, by its landscape name ("": the lowest)
 };
 
 template <class S>
@@ -34,10 +35,10 @@ struct ResponsePoint {
 
 template <class S>
 struct SpecialPoint {
-  enum class Kind { fold, period_doubling } kind = Kind::fold;
+  enum class Kind { fold, period_doubling, branch_point } kind = Kind::fold;
   double value = 0.0;
   PeriodicOrbit<S> orbit;
-  std::string name;  // "jump-up", "jump-down", "fold", "period-doubling"
+  std::string name;  // "jump-up", "jump-down", "fold", "period-doubling", "branch-point"
 };
 
 template <class S>
@@ -47,6 +48,9 @@ struct FrequencyResponse {
   std::vector<ResponsePoint<S>> points;     // in order along the curve
   std::vector<SpecialPoint<S>> folds;       // in order along the curve
   std::vector<SpecialPoint<S>> period_doublings;
+  // A real multiplier through +1 where the parameter does not turn back: another branch of orbits
+  // crosses this one there (a pitchfork where a symmetric orbit loses its stability).
+  std::vector<SpecialPoint<S>> branch_points;
   int period_map_evaluations = 0;
   // False when the curve did not leave [lower, upper] within max_points (a closed curve, or one
   // that turns back and forth), or left it where the response is not single-valued and could not
@@ -60,7 +64,8 @@ struct FrequencyResponse {
 };
 
 // Starts from the lowest-amplitude orbit at `lower` (or below it, where the response is
-// single-valued), and ends past `upper` or `lower` where the response is single-valued again.
+// single-valued), or from the orbit named `start` in the landscape at `lower`, and ends past
+// `upper` or `lower` where the response is single-valued again.
 // Throws std::invalid_argument on bad settings and std::runtime_error when no orbit is found at the
 // start or the continuation cannot proceed (the step falls below min_step).
 template <class S>

@@ -6,6 +6,7 @@
 #include "escapade/core/progress.hpp"
 #include "escapade/core/work_source.hpp"
 #include "escapade/mc/escape_problem.hpp"
+#include "escapade/statistics/destinations.hpp"
 #include "escapade/statistics/summary.hpp"
 
 #include <cstdint>
@@ -78,5 +79,11 @@ TrialReplay<S> replay_trial(const EscapeProblem<S>& problem, const EnsembleSetti
 template <class S>
 EscapeStatistics run_statistics(const EscapeProblem<S>& problem, const EnsembleSettings& settings, const EnsembleRun& run,
                                 double tail_start = -1.0);
+
+// Where a finished run's escapes went: destination_statistics over the problem's destinations,
+// each escape's destination read from its section point, at the run's tail start.
+template <class S>
+std::vector<DestinationStatistics> run_destinations(const EscapeProblem<S>& problem, const EnsembleRun& run,
+                                                    double tail_start);
 
 }  // namespace escapade

@@ -29,9 +29,10 @@ template <class S>
 nlohmann::json ensemble_summary(const EscapeProblem<S>& problem, const EnsembleSettings& settings, const EnsembleRun& run,
                                 double tail_start, double wall_seconds);
 
-// One row per trial: trial, outcome, periods and the section point's components by name.
+// One row per trial: trial, outcome, periods, the destination an escaped trial reached (its name;
+// empty otherwise) and the section point's components by name.
 template <class S>
-Table trials_table(const std::vector<TrialResult>& trials);
+Table trials_table(const EscapeProblem<S>& problem, const std::vector<TrialResult>& trials);
 
 // One trial's result as a fixed-width record of doubles, for the MPI processes' gathering:
 // outcome, periods (exact: far below 2^53), the point's size and max_state_dim components.

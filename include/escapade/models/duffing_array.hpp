@@ -198,8 +198,38 @@ struct DuffingArray : DuffingTerms {
     return names;
   }
 
-  // Every combination of the uncoupled beams' period-1 orbits (the orbits themselves at kappa = 0).
+  // Every combination of the uncoupled beams' period-1 orbits, each followed in kappa from 0 (where
+  // it is exact) to this coupling by Newton in small steps: continuation from the uncoupled limit,
+  // so a branch close to another (the saddles about to meet HH at its pitchfork) is not lost to
+  // the other's basin of Newton. A branch that ends on the way (at a fold or pitchfork in kappa)
+  // gives its last point, which shooting then takes wherever it converges.
   std::vector<State> orbit_guesses() const {
+    std::vector<State> out = uncoupled_orbits();
+    if (kappa == 0.0) return out;
+    // Steps of at most kappa / 16, halved where Newton fails or jumps (a branch moving fast in
+    // kappa near where it meets another), at most 24 times.
+    const double largest = kappa / 16;
+    for (State& y : out) {
+      DuffingArray<N> at = *this;
+      double reached = 0.0, step = largest;
+      for (int halvings = 0; reached < kappa && halvings < 24;) {
+        at.kappa = std::min(kappa, reached + step);
+        const auto next = shoot(at, y);
+        if (next && (next->y0 - y).norm() < 0.05) {
+          y = next->y0;
+          reached = at.kappa;
+          step = std::min(largest, 1.5 * step);
+        } else {
+          step *= 0.5;
+          ++halvings;
+        }
+      }
+    }
+    return out;
+  }
+
+  // The uncoupled beams' orbits, every combination (the orbits of the array at kappa = 0).
+  std::vector<State> uncoupled_orbits() const {
     std::array<std::vector<Eigen::Vector2d>, N> single;
     for (int i = 0; i < N; ++i)
       for (const PeriodicOrbit<Duffing>& o : find_period_one_orbits(beam(i))) single[std::size_t(i)].push_back(o.y0);

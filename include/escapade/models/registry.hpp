@@ -3,6 +3,7 @@
 // for every model listed here, and the commands (--system KIND) and Python take them by kind.
 // Adding a model is its header and one line below.
 #include "escapade/models/duffing.hpp"
+#include "escapade/models/duffing_array.hpp"
 #include "escapade/models/filtered_noise.hpp"
 #include "escapade/models/helmholtz.hpp"
 
@@ -14,7 +15,9 @@
   X(Duffing)               \
   X(DuffingOU)             \
   X(DuffingBandpass)       \
-  X(Helmholtz)
+  X(Helmholtz)             \
+  X(DuffingArray2)         \
+  X(DuffingArray3)
 
 namespace escapade {
 

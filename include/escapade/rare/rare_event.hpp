@@ -19,6 +19,7 @@
 #include "escapade/mc/ensemble.hpp"
 #include "escapade/rare/ams.hpp"
 
+#include <limits>
 #include <string>
 
 namespace escapade {
@@ -44,7 +45,7 @@ struct RareEventResult {
   StepGrid grid;
   Eigen::Matrix<double, S::dim, S::dim> covariance;  // Sigma at phase 0, per unit sigma^2
   std::string covariance_source;     // "periodic-lyapunov" or "direct-run"
-  double saddle_quasipotential = 0.0;  // 1/2 dx^T Sigma^-1 dx at the saddle's section point (an estimate of U)
+  double saddle_quasipotential = std::numeric_limits<double>::quiet_NaN();  // 1/2 dx^T Sigma^-1 dx at the saddle's section point (an estimate of U; NaN: no saddle)
   std::int64_t burn_in = 0;          // periods
   double seconds = 0.0;
 };

@@ -77,7 +77,7 @@ void run_trials(const Stepper& stepper, const Detector& detector, const typename
     for (int l = 0; l < Lanes; ++l) {
       if (!active[l]) continue;
       const State y = block.state(l);
-      const bool escaped = detector.destination.contains(y);
+      const bool escaped = detector.reached(y) >= 0;
       const bool diverged = !escaped && detector.diverged(y);
       if (diverged) {
         report(result(l, Outcome::diverged, last[l]));
