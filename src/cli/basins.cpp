@@ -38,9 +38,9 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   std::string out_prefix = "basins";
   cli::ProgressDisplay display;
   CLI::App app{"basins " + std::string(version) + ": basins of attraction of " + S::equation +
-               " (noise-free)\non the Poincare section at phase Omega t mod 2 pi (RK4). Labels 0.. are the stable "
-               "period-1 orbits\n(\"high\"/\"low\" by amplitude when there are two), then diverged, then undetermined; "
-               "see PREFIX.json."};
+               " (noise-free)\non a slice of the Poincare section at phase Omega t mod 2 pi (RK4; --axes, --through). "
+               "Labels 0.. are the stable period-1 orbits\n(\"high\"/\"low\" by amplitude when there are two; an "
+               "array's by its landscape names), then diverged, then undetermined; see PREFIX.json."};
   app.option_defaults()->always_capture_default();
   cli::add_model_options(app, model, file);
   cli::add_frequency_options(app, frequency);

@@ -1,5 +1,5 @@
 // escape_mc: Monte Carlo escape times of a noisy periodically forced oscillator from one of its
-// two coexisting periodic attractors to the other. Defaults are the paper's study (the Duffing
+// periodic attractors to the first of the others it reaches (--from, --to). Defaults are the paper's study (the Duffing
 // model, Omega = 0.9, sigma = 0.0045, 200 trials, 5000 periods, start on the high-amplitude
 // attractor) with the validated large-step scheme; the paper's own is --scheme euler-maruyama --dt 1e-4.
 #include "checkpoint.hpp"
@@ -109,7 +109,8 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   cli::Frequency frequency;
 
   CLI::App app{"escape_mc " + std::string(version) + ": Monte Carlo escape times of " + S::equation +
-               "\nbetween its high- and low-amplitude periodic attractors (Philox noise; schemes: " + scheme_names() + ")."};
+               "\nfrom one periodic attractor to the first of the others it reaches (--from, --to; the paper's: high and "
+               "low)\n(Philox noise; schemes: " + scheme_names() + ")."};
   app.option_defaults()->always_capture_default();
   cli::add_model_options(app, model, file);
   cli::add_frequency_options(app, frequency);

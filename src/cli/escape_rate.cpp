@@ -1,5 +1,5 @@
-// escape_rate: the escape rate of a noisy periodically forced oscillator from one of its two
-// periodic attractors to the other by adaptive multilevel splitting, at noise levels where direct
+// escape_rate: the escape rate of a noisy periodically forced oscillator from one of its periodic
+// attractors to any of the others (--from, --to) by adaptive multilevel splitting, at noise levels where direct
 // Monte Carlo (escape_mc) would need too many periods. Defaults: the Duffing model at Omega = 0.9,
 // the validated large-step scheme, start on the high-amplitude attractor, the distance score.
 #include "checkpoint.hpp"
