@@ -109,6 +109,7 @@ add_library(escapade_mc STATIC
   src/io/input_file.cpp
   src/io/json.cpp
   src/io/model_json.cpp
+  src/io/polynomial_json.cpp
   src/io/npy.cpp
   src/io/table.cpp
   src/io/text.cpp

@@ -25,45 +25,16 @@ S model_from_kwargs(const py::dict& kwargs) {
 template <class S>
 std::string model_repr(const char* name, const S& model) {
   std::string out = std::string(name) + "(";
-  for (std::size_t i = 0; i < S::parameters.size(); ++i)
-    out += std::string(i ? ", " : "") + S::parameters[i].name + "=" +
-           py::repr(py::float_(model.*S::parameters[i].member)).cast<std::string>();
+  for (std::size_t i = 0; i < parameter_count(model); ++i)
+    out += std::string(i ? ", " : "") + parameter_info(model, i).name + "=" +
+           py::repr(py::float_(parameter_value(model, i))).cast<std::string>();
   return out + ")";
 }
 
+// What every model class has: dim, its period, drift, record, copy with changes, equality, pickling.
 template <class S>
-void bind_model(py::module_& m, const char* name) {
-  std::string doc = std::string(S::equation) + "\n\nParameters (keywords):";
-  for (const Parameter<S>& p : S::parameters) doc += std::string("\n  ") + p.name + ": " + p.help;
-  py::class_<S> c(m, name, doc.c_str());
-  c.def(py::init([](const py::dict& parameters) { return model_from_kwargs<S>(parameters); }), py::arg("parameters"),
-        "The model from a dict of its parameters (a record's 'model', its 'kind' included; how a pickle\n"
-        "rebuilds it); the rest keep their defaults.");
-  c.def(py::init([](const py::kwargs& kwargs) { return model_from_kwargs<S>(kwargs); }),
-        "The model with the given parameters (keywords; the rest keep their defaults).");
-  for (const Parameter<S>& p : S::parameters) {
-    double S::*member = p.member;
-    const std::string pname = p.name;
-    c.def_property(
-        p.name, [member](const S& s) { return s.*member; },
-        [member, pname](S& s, double value) {
-          S changed = s;
-          changed.*member = value;
-          validate_model(changed);
-          s = changed;
-        },
-        p.help);
-  }
-  c.def_property_readonly_static("kind", [](const py::object&) { return S::kind; }, "the model's name in every output");
+void bind_model_common(py::class_<S>& c, const char* name) {
   c.def_property_readonly_static("dim", [](const py::object&) { return S::dim; }, "state dimension");
-  c.def_property_readonly_static(
-      "state_names", [](const py::object&) { return std::vector<std::string>(S::state_names.begin(), S::state_names.end()); },
-      "the state's components, in order");
-  c.def_property_readonly_static("parameters", [](const py::object&) {
-    std::vector<std::string> names;
-    for (const Parameter<S>& p : S::parameters) names.push_back(p.name);
-    return names;
-  }, "the parameters' names");
   c.def_property_readonly("period", [](const S& s) { return period(s); }, "forcing period 2 pi / Omega");
   c.def(
       "drift",
@@ -102,6 +73,76 @@ void bind_model(py::module_& m, const char* name) {
   c.def("__reduce__", [](const py::object& self) {
     return py::make_tuple(py::type::of(self), py::make_tuple(to_python(to_json(self.cast<const S&>()))));
   });
+}
+
+// A run-time model (models/polynomial.hpp): built from its equations' dict; its parameters are
+// the dict's, read as attributes and changed by replace().
+template <class S>
+void bind_runtime_model(py::module_& m, const char* name) {
+  const std::string doc = std::string("A run-time polynomial model (") + std::to_string(S::dof) + " coordinate(s), " +
+                          std::to_string(S::dim - 2 * S::dof) + " auxiliary state(s)); build it with escapade.polynomial()"
+                          " or model_from_dict() from its dict:\n"
+                          "{'kind': 'polynomial', 'coordinates': [...], 'parameters': {...}, 'equations': {...}, ...}";
+  py::class_<S> c(m, name, doc.c_str());
+  c.def(py::init([](const py::dict& spec) {
+          S model = model_from_json<S>(to_json_value(spec), "polynomial model");
+          validate_model(model);
+          return model;
+        }),
+        py::arg("spec"), "The model from its dict (a record's 'model').");
+  c.def_property_readonly_static("kind", [](const py::object&) { return S::kind; }, "the model's name in the registry");
+  c.def_property_readonly("state_names", [](const S& s) { return state_names(s); }, "the state's components, in order");
+  c.def_property_readonly("parameters", [](const S& s) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < parameter_count(s); ++i) names.push_back(parameter_info(s, i).name);
+    return names;
+  }, "the parameters' names");
+  c.def_property_readonly("Omega", [](const S& s) { return s.Omega; }, "forcing frequency");
+  c.def("__getattr__", [](const S& s, const std::string& attr) {
+    const int i = find_parameter(s, attr);
+    if (i < 0) throw py::attribute_error("'" + std::string(S::kind) + "' model has no parameter '" + attr + "'");
+    return parameter_value(s, std::size_t(i));
+  });
+  bind_model_common(c, name);
+}
+
+template <class S>
+void bind_model(py::module_& m, const char* name) {
+  if constexpr (is_runtime_model<S>) {
+    bind_runtime_model<S>(m, name);
+  } else {
+  std::string doc = std::string(S::equation) + "\n\nParameters (keywords):";
+  for (const Parameter<S>& p : S::parameters) doc += std::string("\n  ") + p.name + ": " + p.help;
+  py::class_<S> c(m, name, doc.c_str());
+  c.def(py::init([](const py::dict& parameters) { return model_from_kwargs<S>(parameters); }), py::arg("parameters"),
+        "The model from a dict of its parameters (a record's 'model', its 'kind' included; how a pickle\n"
+        "rebuilds it); the rest keep their defaults.");
+  c.def(py::init([](const py::kwargs& kwargs) { return model_from_kwargs<S>(kwargs); }),
+        "The model with the given parameters (keywords; the rest keep their defaults).");
+  for (const Parameter<S>& p : S::parameters) {
+    double S::*member = p.member;
+    const std::string pname = p.name;
+    c.def_property(
+        p.name, [member](const S& s) { return s.*member; },
+        [member, pname](S& s, double value) {
+          S changed = s;
+          changed.*member = value;
+          validate_model(changed);
+          s = changed;
+        },
+        p.help);
+  }
+  c.def_property_readonly_static("kind", [](const py::object&) { return S::kind; }, "the model's name in every output");
+  c.def_property_readonly_static(
+      "state_names", [](const py::object&) { return std::vector<std::string>(S::state_names.begin(), S::state_names.end()); },
+      "the state's components, in order");
+  c.def_property_readonly_static("parameters", [](const py::object&) {
+    std::vector<std::string> names;
+    for (const Parameter<S>& p : S::parameters) names.push_back(p.name);
+    return names;
+  }, "the parameters' names");
+  bind_model_common(c, name);
+  }
 }
 
 }  // namespace

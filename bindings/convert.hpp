@@ -121,6 +121,11 @@ inline nlohmann::json to_json_value(const py::handle& h) {
     for (auto item : h.cast<py::dict>()) j[py::str(item.first).cast<std::string>()] = to_json_value(item.second);
     return j;
   }
+  if (py::isinstance<py::list>(h) || py::isinstance<py::tuple>(h)) {  // a run-time model's names and rows
+    nlohmann::json j = nlohmann::json::array();
+    for (const py::handle& item : h) j.push_back(to_json_value(item));
+    return j;
+  }
   if (h.is_none()) return nullptr;
   if (py::hasattr(h, "__float__")) return h.cast<double>();  // numpy scalars
   throw std::invalid_argument("cannot read " + py::repr(h).cast<std::string>() + " as a number or a string");

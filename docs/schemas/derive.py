@@ -190,6 +190,28 @@ def model_schema() -> dict:
             props[p] = {"type": "number", "description": described.get(p, "")}
         branches.append({"title": m.kind, "type": "object", "properties": props, "required": ["kind"],
                          "additionalProperties": False})
+    names = {"type": "array", "items": {"type": "string"}}
+    formulas = {"type": "object", "additionalProperties": {"type": "string"}}
+    branches.append({
+        "title": "polynomial", "type": "object", "required": ["kind", "coordinates", "parameters", "equations"],
+        "additionalProperties": False,
+        "properties": {
+            "kind": {"const": "polynomial", "description": "a run-time model: each velocity's and auxiliary state's "
+                                                           "rate a polynomial in the state (escapade.polynomial)"},
+            "coordinates": {**names, "description": "the displacements' names"},
+            "velocities": {**names, "description": "the velocities' names, one per coordinate"},
+            "auxiliary": {**names, "description": "further states' names (a noise filter's)"},
+            "parameters": {"type": "object", "additionalProperties": {"type": "number"},
+                           "description": "every parameter by name, Omega among them, at the run's values"},
+            "equations": {**formulas, "description": "the rate of each velocity and auxiliary state, as written"},
+            "noise": {"type": "object", "additionalProperties": {"type": ["string", "array"]},
+                      "description": "each noisy state's row of the diffusion matrix (one formula per noise column)"},
+            "help": {**formulas, "description": "a line describing each parameter"},
+            "response_range": {"type": "array", "items": {"type": "number"},
+                               "description": "the Omega range the landscape's continuation covers"},
+            "guesses": {"type": "array", "items": {"type": "array", "items": {"type": "number"}},
+                        "description": "phase-0 states the orbit search starts from, besides its own"},
+        }})
     return {"description": "The model: its kind and parameters (what --model FILE and escapade.model_from_dict "
                            "read back; sysid's fitted model has no Omega).",
             "oneOf": branches}

@@ -18,6 +18,9 @@ from ._core import (  # noqa: F401
     DuffingBandpass,
     DuffingOU,
     Helmholtz,
+    Polynomial1,
+    Polynomial1W,
+    Polynomial2,
     __version__,
     continued_orbits,
     defaults,
@@ -46,6 +49,7 @@ from ._api import (  # noqa: F401
     simulate_sweep,
     trial_protocol,
 )
+from ._polynomial import polynomial  # noqa: F401
 from . import plot  # noqa: F401  (matplotlib is imported only when a function draws)
 from ._load import load  # noqa: F401
 from ._statistics import BarrierFitResult, barrier_fit, escape_statistics  # noqa: F401

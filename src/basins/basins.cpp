@@ -126,12 +126,12 @@ bool finite(double a) { return std::isfinite(a); }
 // The state index of a coordinate named `name` (empty: `fallback`); std::invalid_argument naming
 // the model's coordinates otherwise.
 template <class S>
-int coordinate(const std::string& name, int fallback) {
+int coordinate(const S& model, const std::string& name, int fallback) {
   if (name.empty()) return fallback;
   std::string known;
   for (int i = 0; i < S::dim; ++i) {
-    if (name == S::state_names[std::size_t(i)]) return i;
-    known += (i ? ", " : "") + std::string(S::state_names[std::size_t(i)]);
+    if (name == state_name(model, i)) return i;
+    known += (i ? ", " : "") + state_name(model, i);
   }
   throw std::invalid_argument("no coordinate '" + name + "' (" + S::kind + " has " + known + ")");
 }
@@ -140,8 +140,8 @@ int coordinate(const std::string& name, int fallback) {
 template <class S>
 void resolve_slice(const S& model, const BasinSettings& s, const Landscape<S>& landscape,
                    const std::vector<PeriodicOrbit<S>>& stable_orbits, double t0, BasinResult<S>& r) {
-  r.x_index = coordinate<S>(s.x_axis, 0);
-  r.v_index = coordinate<S>(s.v_axis, S::dof);
+  r.x_index = coordinate(model, s.x_axis, 0);
+  r.v_index = coordinate(model, s.v_axis, S::dof);
   if (r.x_index == r.v_index) throw std::invalid_argument("the slice needs two different coordinates");
   r.base = S::State::Zero();
   r.through = s.through;
@@ -152,7 +152,7 @@ void resolve_slice(const S& model, const BasinSettings& s, const Landscape<S>& l
   if (!r.through.empty()) r.base = orbit_point_at(model, landscape.at(r.through).orbit.y0, t0);
   for (const auto& [name, value] : s.at) {
     if (!std::isfinite(value)) throw std::invalid_argument("the slice's value of " + name + " must be finite");
-    r.base[coordinate<S>(name, 0)] = value;
+    r.base[coordinate(model, name, 0)] = value;
   }
 }
 
@@ -229,10 +229,10 @@ void validate(const BasinSettings& s) {
 }
 
 template <class S>
-void check_slice(const BasinSettings& s, const S&) {
-  if (coordinate<S>(s.x_axis, 0) == coordinate<S>(s.v_axis, S::dof))
+void check_slice(const BasinSettings& s, const S& model) {
+  if (coordinate(model, s.x_axis, 0) == coordinate(model, s.v_axis, S::dof))
     throw std::invalid_argument("the slice needs two different coordinates");
-  for (const auto& a : s.at) (void)coordinate<S>(a.first, 0);
+  for (const auto& a : s.at) (void)coordinate(model, a.first, 0);
 }
 
 template <class S>

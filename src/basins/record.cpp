@@ -17,8 +17,7 @@ namespace {
 // The slice in words: "(x, v), every other component 0", "(x2, v2) through LH's section point".
 template <class S>
 std::string slice_words(const BasinResult<S>& r) {
-  const std::string words = std::string("(") + S::state_names[std::size_t(r.x_index)] + ", " +
-                            S::state_names[std::size_t(r.v_index)] + ")";
+  const std::string words = "(" + state_name(r.model, r.x_index) + ", " + state_name(r.model, r.v_index) + ")";
   if (!r.through.empty())
     return words + " through " + r.through + "'s section point" + (r.settings.at.empty() ? "" : ", some set by hand (base_point)");
   bool zero = true;
@@ -62,8 +61,8 @@ nlohmann::json to_json(const BasinResult<S>& r, const std::vector<PeriodicOrbit<
             {"max_periods", s.max_periods}, {"steps_per_period", s.steps_per_period},
             {"divergence_bound", s.divergence_bound}, {"threads", s.threads}, {"threads_used", r.threads},
             {"slice", slice_words(r)},
-            {"x_axis", S::state_names[std::size_t(r.x_index)]},
-            {"v_axis", S::state_names[std::size_t(r.v_index)]},
+            {"x_axis", state_name(r.model, r.x_index)},
+            {"v_axis", state_name(r.model, r.v_index)},
             {"through", r.through.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.through)},
             {"base_point", vector_json(r.base)},
             {"integrator", "classical RK4, fixed step, forcing tabulated per stage"}}},

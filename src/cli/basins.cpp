@@ -56,8 +56,8 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   cli::add_number(app, "--divergence-bound", s.divergence_bound, "|x| at a section crossing past which a point diverged");
   cli::add_number(app, "--threads", s.threads, "OpenMP threads (0: all)");
   std::vector<std::string> axes, at;
-  app.add_option("--axes", axes, "the slice's two coordinates by name (default: " + std::string(S::state_names[0]) + " " +
-                                     S::state_names[S::dof] + "; --x-min .. --v-max are their box)")
+  app.add_option("--axes", axes, "the slice's two coordinates by name (default: " + state_name(model, 0) + " " +
+                                     state_name(model, S::dof) + "; --x-min .. --v-max are their box)")
       ->expected(2);
   app.add_option("--through", s.through, "the orbit whose section point the slice passes through, by its landscape "
                                          "name (default: none, the other coordinates 0; several beams: the first "
@@ -141,7 +141,8 @@ int run(int argc, char** argv, Session& session, const cli::ModelFile& file) {
   }
 
   const double theta = r.section_phase;
-  const char *xa = S::state_names[std::size_t(r.x_index)], *va = S::state_names[std::size_t(r.v_index)];
+  const std::string x_name = state_name(model, r.x_index), v_name = state_name(model, r.v_index);
+  const char *xa = x_name.c_str(), *va = v_name.c_str();
   std::printf("basins %s: %s, Omega = %g, %d x %d grid, %s in [%g, %g], %s in [%g, %g], section phase %g%s\n", version,
               S::kind, model.Omega, s.nx, s.nv, xa, s.x_min, s.x_max, va, s.v_min, s.v_max, theta,
               r.through.empty() ? "" : (", through " + r.through).c_str());

@@ -67,7 +67,7 @@ std::string orbits_line(const EscapeProblem<S>& p) {
     return out;
   };
   std::string line = "orbits (";
-  for (int i = 0; i < S::dim; ++i) line += (i ? ", " : "") + std::string(S::state_names[std::size_t(i)]);
+  for (int i = 0; i < S::dim; ++i) line += (i ? ", " : "") + state_name(p.landscape.model, i);
   line += ") on the phase-0 section:";
   bool first = true;
   for (const LandscapeOrbit<S>& o : p.landscape.orbits) {

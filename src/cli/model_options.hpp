@@ -15,10 +15,27 @@
 
 namespace escapade::cli {
 
+// The option setting parameter i of the model.
+template <class S>
+void add_parameter(CLI::App& app, const std::string& names, S& model, std::size_t i, const std::string& help) {
+  if constexpr (is_runtime_model<S>) {
+    app.add_option_function<double>(names, [&model, i](double value) { set_parameter_value(model, i, value); }, help)
+        ->check(finite_number());
+  } else {
+    add_number(app, names, model.*S::parameters[i].member, help);
+  }
+}
+
 // --system, --model FILE (its JSON from `file`, read once) and one option per parameter of S; the
-// single options override the file.
+// single options override the file. A run-time model's equations come from the file, read here
+// first: its parameters are the options.
 template <class S>
 void add_model_options(CLI::App& app, S& model, const ModelFile& file) {
+  if constexpr (is_runtime_model<S>) {
+    if (file.path.empty())
+      throw std::invalid_argument(std::string(S::kind) + " is a run-time model: give its equations with --model FILE");
+    model = model_from_json<S>(file.read(file.path), quote_for_message(file.path, 200));
+  }
   app.add_option("--system")
       ->description("the model: " + model_kinds() + " (default duffing)")
       ->check(CLI::IsMember([] {
@@ -37,12 +54,13 @@ void add_model_options(CLI::App& app, S& model, const ModelFile& file) {
            }
          },
          "JSON with the model (any escapade output, or sysid's); the options below override it");
-  for (const Parameter<S>& p : S::parameters) {
+  for (std::size_t i = 0; i < parameter_count(model); ++i) {
+    const ParameterInfo p = parameter_info(model, i);
     const std::string name = p.name;
     std::string hyphenated = name;  // tau_c is also --tau-c, as every other option is spelled
     std::replace(hyphenated.begin(), hyphenated.end(), '_', '-');
     const std::string names = name == "F" ? "-F,--forcing,--F" : "--" + name + (hyphenated != name ? ",--" + hyphenated : "");
-    add_number(app, names, model.*p.member, p.help);
+    add_parameter(app, names, model, i, p.help);
   }
 }
 
@@ -50,9 +68,9 @@ void add_model_options(CLI::App& app, S& model, const ModelFile& file) {
 template <class S>
 std::string describe(const S& model) {
   std::string out = std::string(S::kind) + ":";
-  for (std::size_t i = 0; i < S::parameters.size(); ++i) {
-    char value[64];
-    std::snprintf(value, sizeof value, "%s %s = %g", i ? "," : "", S::parameters[i].name, model.*S::parameters[i].member);
+  for (std::size_t i = 0; i < parameter_count(model); ++i) {
+    char value[96];
+    std::snprintf(value, sizeof value, "%s %s = %g", i ? "," : "", parameter_info(model, i).name.c_str(), parameter_value(model, i));
     out += value;
   }
   return out;

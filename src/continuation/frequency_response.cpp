@@ -39,12 +39,12 @@ class PeriodMapOnCurve {
  public:
   static constexpr int n = S::dim;
   PeriodMapOnCurve(const S& model, const std::string& parameter, int steps_per_period, int& evaluations)
-      : model_(model), member_(parameter_named<S>(parameter).member), index_(parameter_index<S>(parameter)),
+      : model_(model), index_(int(parameter_index(model, parameter))),
         steps_(steps_per_period), evaluations_(evaluations) {}
 
   S model_at(double p) const {
     S m = model_;
-    m.*member_ = p;
+    set_parameter_value(m, std::size_t(index_), p);
     return m;
   }
 
@@ -64,7 +64,6 @@ class PeriodMapOnCurve {
 
  private:
   S model_;
-  double S::*member_;
   int index_;
   int steps_;
   int& evaluations_;
@@ -248,8 +247,7 @@ FrequencyResponse<S> continue_frequency_response(const S& model, const Continuat
   constexpr int n = S::dim;
   validate_model(model);
   check_setup_work(model);
-  const Parameter<S>& parameter = parameter_named<S>(s.parameter);
-  if (!parameter.continuable)
+  if (!parameter_info(model, parameter_index(model, s.parameter)).continuable)
     throw std::invalid_argument("continuation cannot vary " + s.parameter + " (it is not a continuable parameter)");
   const bool omega = s.parameter == "Omega";
   if (!(std::isfinite(s.lower) && std::isfinite(s.upper) && s.upper > s.lower && (!omega || s.lower > 0.0)))

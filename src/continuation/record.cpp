@@ -76,7 +76,7 @@ Table response_table(const FrequencyResponse<S>& r) {
   };
   const std::size_t value = add(r.settings.parameter), hz = omega ? add("f_hz") : 0;
   std::vector<std::size_t> point, mu_re, mu_im;
-  for (const char* name : S::state_names) point.push_back(add(std::string(name) + "0"));
+  for (const std::string& name : state_names(r.model)) point.push_back(add(name + "0"));
   const std::size_t amplitude = add("amplitude"), max_abs_x = add("max_abs_x");
   for (int i = 0; i < S::dim; ++i) {
     mu_re.push_back(add("mu" + std::to_string(i + 1) + "_re"));

@@ -1,5 +1,6 @@
 #include "escapade/io/model_json.hpp"
 
+#include "escapade/io/polynomial_json.hpp"
 #include "escapade/io/text.hpp"
 #include "escapade/models/registry.hpp"
 
@@ -10,8 +11,13 @@ namespace escapade {
 
 template <class S>
 nlohmann::json to_json(const S& m) {
+  if constexpr (is_runtime_model<S>) {
+    std::vector<double> values;
+    for (std::size_t i = 0; i < parameter_count(m); ++i) values.push_back(parameter_value(m, i));
+    return polynomial_json(m.spec(), values);
+  }
   nlohmann::json j = {{"kind", S::kind}};
-  for (const Parameter<S>& p : S::parameters) j[p.name] = m.*p.member;
+  for (std::size_t i = 0; i < parameter_count(m); ++i) j[parameter_info(m, i).name] = parameter_value(m, i);
   return j;
 }
 
@@ -30,6 +36,7 @@ std::string model_kind(const nlohmann::json& record) {
   const nlohmann::json& m = model_object(record);
   if (m.is_object() && m.contains("kind")) {
     if (!m["kind"].is_string()) throw std::invalid_argument("the model's \"kind\" must be a string");
+    if (is_polynomial_model(m)) return polynomial_kind(m, "the model");
     return m["kind"].get<std::string>();
   }
   return Duffing::kind;
@@ -39,27 +46,34 @@ template <class S>
 S model_from_json(const nlohmann::json& record, const std::string& source, S model, bool every_parameter) {
   const nlohmann::json& m = model_object(record);
   if (!m.is_object()) throw std::invalid_argument(source + ": a model is a JSON object of its parameters");
+  if constexpr (is_runtime_model<S>) {
+    // The equations with their parameters, or (no "kind") parameter values for the model given.
+    if (m.contains("kind")) {
+      if (!is_polynomial_model(m) || polynomial_kind(m, source) != S::kind)
+        throw std::invalid_argument(source + ": the model is not a " + S::kind + " model");
+      return S(polynomial_spec(m, source));
+    }
+    (void)every_parameter;
+  }
   for (auto it = m.begin(); it != m.end(); ++it) {
     if (it.key() == "kind") {
       if (!it.value().is_string() || it.value().get<std::string>() != S::kind)
         throw std::invalid_argument(source + ": the model's kind is not " + S::kind);
       continue;
     }
-    const Parameter<S>* p = find_parameter<S>(it.key());
-    if (!p) {
-      std::string known;
-      for (const Parameter<S>& q : S::parameters) known += std::string(known.empty() ? "" : ", ") + q.name;
+    const int p = find_parameter(model, it.key());
+    if (p < 0)
       throw std::invalid_argument(source + ": '" + quote_for_message(it.key()) + "' is not a parameter of " + S::kind + " (" +
-                                  known + ")");
-    }
+                                  parameter_list(model) + ")");
     if (!it.value().is_number() || !std::isfinite(it.value().get<double>()))
       throw std::invalid_argument(source + ": the model's " + quote_for_message(it.key()) + " must be a finite number");
-    model.*(p->member) = it.value().get<double>();
+    set_parameter_value(model, std::size_t(p), it.value().get<double>());
   }
   std::string missing;
-  for (const Parameter<S>& q : S::parameters)  // Omega is the run's (--Omega), and a sysid fit holds none
-    if (every_parameter && std::string(q.name) != "Omega" && !m.contains(q.name))
-      missing += std::string(missing.empty() ? "" : ", ") + q.name;
+  for (std::size_t i = 0; i < parameter_count(model); ++i) {  // Omega is the run's (--Omega), and a sysid fit holds none
+    const std::string name = parameter_info(model, i).name;
+    if (every_parameter && name != "Omega" && !m.contains(name)) missing += (missing.empty() ? "" : ", ") + name;
+  }
   if (!missing.empty())
     throw std::invalid_argument(source + ": the model lacks " + missing + " (a model file names every parameter of " +
                                 S::kind + "; any escapade output's \"model\" does)");

@@ -157,6 +157,7 @@ TrialReplay<S> replay_trial(const EscapeProblem<S>& problem, const EnsembleSetti
   });
   // The escape point ends the record; a diverged trial's ends at its last point inside the bound.
   if (replay.result.outcome == Outcome::escaped) replay.section_points.push_back(replay.result.point);
+  replay.state_names = state_names(problem.landscape.model);
   return replay;
 }
 

@@ -26,7 +26,7 @@ nlohmann::json to_json(const EscapeProblem<S>& p) {
                         {"capture_check", to_json(p.capture_checks[i])}};
     if (ball.per_plane()) {  // a disc in every (q_i, q_i') plane, by the displacement's name
       nlohmann::json radii = nlohmann::json::object();
-      for (int q = 0; q < S::dof; ++q) radii[S::state_names[std::size_t(q)]] = ball.radii[std::size_t(q)];
+      for (int q = 0; q < S::dof; ++q) radii[state_name(p.landscape.model, q)] = ball.radii[std::size_t(q)];
       d["capture_radii"] = radii;
     }
     destinations.push_back(d);
@@ -95,7 +95,7 @@ Table trials_table(const EscapeProblem<S>& p, const std::vector<TrialResult>& tr
   t.columns.push_back({"outcome", {}, {}, false});
   t.columns.push_back({"periods", {}, {}, true});
   t.columns.push_back({"destination", {}, {}, false});
-  for (const char* name : S::state_names) t.columns.push_back({name, {}, {}, false});
+  for (const std::string& name : state_names(p.landscape.model)) t.columns.push_back({name, {}, {}, false});
   for (const TrialResult& r : trials) {
     t.columns[0].numbers.push_back(r.trial);
     t.columns[1].strings.push_back(to_string(r.outcome));
@@ -129,7 +129,7 @@ nlohmann::json to_json(const TrialReplay<S>& r) {
   return {{"trial", r.result.trial},
           {"outcome", to_string(r.result.outcome)},
           {"periods", r.result.periods},
-          {"state_names", std::vector<std::string>(S::state_names.begin(), S::state_names.end())},
+          {"state_names", r.state_names},
           {"section_points", points}};
 }
 

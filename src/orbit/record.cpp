@@ -26,7 +26,7 @@ nlohmann::json to_json(const Landscape<S>& l) {
   for (const LandscapeOrbit<S>& o : l.orbits) {
     nlohmann::json j = to_json(o.orbit);
     nlohmann::json amplitudes = nlohmann::json::object();
-    for (int i = 0; i < S::dof; ++i) amplitudes[S::state_names[std::size_t(i)]] = o.amplitudes[std::size_t(i)];
+    for (int i = 0; i < S::dof; ++i) amplitudes[state_name(l.model, i)] = o.amplitudes[std::size_t(i)];
     j["name"] = o.name;
     j["unstable_dimension"] = o.unstable_dimension;
     j["index"] = o.index;

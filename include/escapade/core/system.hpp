@@ -37,6 +37,12 @@
 // | s.orbit_names(points, guesses)    | std::vector<std::string>: the landscape's name of each orbit, given |
 // |   (optional)                      | its section point and s.orbit_guesses() (an array's "HL")           |
 //
+// A model defined at run time (models/polynomial.hpp) names its parameters and states itself
+// instead of S::parameters and S::state_names: s.parameter_count(), s.parameter_info(i) (a
+// ParameterInfo), s.parameter(i), s.set_parameter(i, value) and s.state_name(i). The generic code
+// reads every model through parameter_count(s), parameter_value(s, i), state_name(s, i) and the
+// rest below, which take the static lists where a model has them.
+//
 // The core derives the rest: period(s), drift(s, t, X), the parameter accessors. `rates` is the
 // one place a model writes its force law: the Monte Carlo lanes, RK4, the Jacobian checks and the
 // quasipotential all evaluate it. check_system<S>() states each requirement as a static_assert.
@@ -145,6 +151,13 @@ template <class S>
 struct has_parameters<S, void_t<decltype(S::parameters.size()), decltype(S::parameters[0].member)>> : std::true_type {};
 
 template <class S, class = void>
+struct has_runtime_parameters : std::false_type {};
+template <class S>
+struct has_runtime_parameters<S, void_t<decltype(std::declval<const S&>().parameter_count()),
+                                        decltype(std::declval<S&>().set_parameter(std::size_t(0), 0.0)),
+                                        decltype(std::declval<const S&>().state_name(0))>> : std::true_type {};
+
+template <class S, class = void>
 struct has_omega : std::false_type {};
 template <class S>
 struct has_omega<S, void_t<decltype(std::declval<const S&>().Omega + 0.0)>> : std::true_type {};
@@ -181,7 +194,8 @@ constexpr bool check_system() {
                 "a System needs `Eigen::Matrix<double, dim, dim> jacobian(double t, const State& X) const`");
   static_assert(detail::has_diffusion<S>::value,
                 "a System needs `Eigen::Matrix<double, dim, noise_dim> diffusion() const`");
-  static_assert(detail::has_parameters<S>::value, "a System needs `static constexpr std::array<Parameter<S>, k> parameters`");
+  static_assert(detail::has_parameters<S>::value || detail::has_runtime_parameters<S>::value,
+                "a System needs `static constexpr std::array<Parameter<S>, k> parameters` (or run-time ones)");
   static_assert(detail::has_guesses<S>::value, "a System needs `std::vector<State> orbit_guesses() const`");
   static_assert(detail::has_range<S>::value, "a System needs `std::array<double, 2> response_range() const`");
   static_assert(2 * S::dof <= S::dim && S::dof >= 1, "a System's state is (q, q', w): 2 dof <= dim");
@@ -220,29 +234,98 @@ void with_lanes(const S& s, F&& f) {
   }
 }
 
+// Whether S names its parameters and states at run time (a run-time model).
 template <class S>
-const Parameter<S>* find_parameter(const std::string& name) {
-  for (const Parameter<S>& p : S::parameters)
-    if (name == p.name) return &p;
-  return nullptr;
+inline constexpr bool is_runtime_model = detail::has_runtime_parameters<S>::value;
+
+// A parameter as the generic code sees it, from a static list or a run-time model.
+struct ParameterInfo {
+  std::string name, help;
+  bool continuable = true;
+};
+
+// The parameters of s, in order: S::parameters, or a run-time model's own.
+template <class S>
+std::size_t parameter_count(const S& s) {
+  if constexpr (detail::has_runtime_parameters<S>::value) {
+    return s.parameter_count();
+  } else {
+    (void)s;
+    return S::parameters.size();
+  }
+}
+template <class S>
+ParameterInfo parameter_info(const S& s, std::size_t i) {
+  if constexpr (detail::has_runtime_parameters<S>::value) {
+    return s.parameter_info(i);
+  } else {
+    (void)s;
+    return {S::parameters[i].name, S::parameters[i].help, S::parameters[i].continuable};
+  }
+}
+template <class S>
+double parameter_value(const S& s, std::size_t i) {
+  if constexpr (detail::has_runtime_parameters<S>::value) {
+    return s.parameter(i);
+  } else {
+    return s.*S::parameters[i].member;
+  }
+}
+template <class S>
+void set_parameter_value(S& s, std::size_t i, double value) {
+  if constexpr (detail::has_runtime_parameters<S>::value) {
+    s.set_parameter(i, value);
+  } else {
+    s.*S::parameters[i].member = value;
+  }
+}
+// The state's component i by name ("x", "v"): S::state_names, or a run-time model's own.
+template <class S>
+std::string state_name(const S& s, int i) {
+  if constexpr (detail::has_runtime_parameters<S>::value) {
+    return s.state_name(i);
+  } else {
+    (void)s;
+    return S::state_names[std::size_t(i)];
+  }
+}
+template <class S>
+std::vector<std::string> state_names(const S& s) {
+  std::vector<std::string> out;
+  for (int i = 0; i < S::dim; ++i) out.push_back(state_name(s, i));
+  return out;
 }
 
+// The index of the parameter called `name`, or -1.
 template <class S>
-const Parameter<S>& parameter_named(const std::string& name) {
-  if (const Parameter<S>* p = find_parameter<S>(name)) return *p;
+int find_parameter(const S& s, const std::string& name) {
+  for (std::size_t i = 0; i < parameter_count(s); ++i)
+    if (name == parameter_info(s, i).name) return int(i);
+  return -1;
+}
+// The parameters' names, comma-separated, for errors and help.
+template <class S>
+std::string parameter_list(const S& s) {
   std::string known;
-  for (const Parameter<S>& p : S::parameters) known += std::string(known.empty() ? "" : ", ") + p.name;
-  throw std::invalid_argument(std::string(S::kind) + " has no parameter '" + name + "' (it has " + known + ")");
+  for (std::size_t i = 0; i < parameter_count(s); ++i) known += (i ? ", " : "") + parameter_info(s, i).name;
+  return known;
+}
+// The index of the parameter called `name`; std::invalid_argument listing them if there is none.
+template <class S>
+std::size_t parameter_index(const S& s, const std::string& name) {
+  const int i = find_parameter(s, name);
+  if (i < 0) throw std::invalid_argument(std::string(S::kind) + " has no parameter '" + name + "' (it has " + parameter_list(s) + ")");
+  return std::size_t(i);
 }
 
 template <class S>
 double get_parameter(const S& s, const std::string& name) {
-  return s.*(parameter_named<S>(name).member);
+  return parameter_value(s, parameter_index(s, name));
 }
 
 template <class S>
 void set_parameter(S& s, const std::string& name, double value) {
-  s.*(parameter_named<S>(name).member) = value;
+  set_parameter_value(s, parameter_index(s, name), value);
 }
 
 // The fastest rate of the system's linear modes at rest: max |eigenvalue| of df/dX at X = 0, t = 0.
@@ -264,9 +347,9 @@ inline constexpr double max_rk4_steps_per_period = double(1 << 20);
 // std::invalid_argument naming the first problem.
 template <class S>
 void validate_model(const S& s) {
-  for (const Parameter<S>& p : S::parameters)
-    if (!std::isfinite(s.*p.member))
-      throw std::invalid_argument(std::string(S::kind) + " parameter " + p.name + " must be a finite number");
+  for (std::size_t i = 0; i < parameter_count(s); ++i)
+    if (!std::isfinite(parameter_value(s, i)))
+      throw std::invalid_argument(std::string(S::kind) + " parameter " + parameter_info(s, i).name + " must be a finite number");
   if (!(s.Omega > 0.0)) throw std::invalid_argument("Omega must be positive (the forcing frequency)");
   if constexpr (detail::has_validate<S>::value) s.validate();
   const double T = 2.0 * 3.14159265358979323846 / s.Omega, fastest = fastest_linear_rate(s);

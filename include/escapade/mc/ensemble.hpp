@@ -70,6 +70,7 @@ struct TrialReplay {
   // section_points[p-1] is the point after p periods, up to the escape or the horizon (a diverged
   // trial's record stops at its last point inside the divergence bound).
   std::vector<typename S::State> section_points;
+  std::vector<std::string> state_names;  // the model's, for the record
 };
 template <class S>
 TrialReplay<S> replay_trial(const EscapeProblem<S>& problem, const EnsembleSettings& settings, std::uint32_t trial);

@@ -6,6 +6,7 @@
 #include "escapade/models/duffing_array.hpp"
 #include "escapade/models/filtered_noise.hpp"
 #include "escapade/models/helmholtz.hpp"
+#include "escapade/models/polynomial.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -17,9 +18,17 @@
   X(DuffingBandpass)       \
   X(Helmholtz)             \
   X(DuffingArray2)         \
-  X(DuffingArray3)
+  X(DuffingArray3)         \
+  X(Polynomial1)           \
+  X(Polynomial2)           \
+  X(Polynomial1W)
 
 namespace escapade {
+
+// The run-time model's shapes (a one-word name each, for the macros).
+using Polynomial1 = Polynomial<1, 0>;
+using Polynomial2 = Polynomial<2, 0>;
+using Polynomial1W = Polynomial<1, 1>;
 
 template <class S>
 struct ModelTag {

@@ -40,29 +40,20 @@ struct Variations {
 };
 }  // namespace detail
 
-// The index of a parameter in S::parameters, for the sensitivity; "Omega" by default.
-template <class S>
-int parameter_index(const std::string& name = "Omega") {
-  for (std::size_t i = 0; i < S::parameters.size(); ++i)
-    if (name == S::parameters[i].name) return int(i);
-  parameter_named<S>(name);  // throws, listing the parameters
-  return -1;
-}
-
 // Integrates state and variational equations from t0 over `periods` forcing periods, with the
-// sensitivity to parameter `sensitivity` (an index of S::parameters).
+// sensitivity to parameter `sensitivity` (an index of the model's parameters; -1: Omega).
 template <class S>
 FlowResult<S> flow_with_variations(const S& model, const typename S::State& y0, double t0, int periods, int steps_per_period,
-                                   int sensitivity = parameter_index<S>()) {
+                                   int sensitivity = -1) {
   using State = typename S::State;
   steps_per_period = stable_rk4_steps(model, steps_per_period);
   const double omega = model.Omega, h = 2.0 * pi / steps_per_period, tau0 = omega * t0;
-  const bool wrt_omega = std::string(S::parameters[std::size_t(sensitivity)].name) == "Omega";
-  double S::*member = S::parameters[std::size_t(sensitivity)].member;
-  const double p0 = model.*member, dp = 1e-6 * std::max(1.0, std::fabs(p0));
+  const std::size_t index = sensitivity < 0 ? parameter_index(model, "Omega") : std::size_t(sensitivity);
+  const bool wrt_omega = parameter_info(model, index).name == "Omega";
+  const double p0 = parameter_value(model, index), dp = 1e-6 * std::max(1.0, std::fabs(p0));
   S up = model, down = model;
-  up.*member = p0 + dp;
-  down.*member = p0 - dp;
+  set_parameter_value(up, index, p0 + dp);
+  set_parameter_value(down, index, p0 - dp);
   // The derivatives in tau of (y, Phi, s) at phase tau.
   auto rates = [&](double tau, const detail::Variations<S>& v) {
     const double t = tau / omega;
