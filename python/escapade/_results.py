@@ -21,6 +21,23 @@ def _describe(value) -> str:
     return repr(value)
 
 
+def model_omega(model: dict) -> float:
+    """A record's model's Omega: a compiled model's key, or a run-time model's under 'parameters'."""
+    return model["Omega"] if "Omega" in model else model["parameters"]["Omega"]
+
+
+def model_state_names(model: dict) -> list:
+    """A record's model's state components by name: a run-time model's own, else the class's."""
+    if model.get("kind") == "polynomial":
+        coords = list(model["coordinates"])
+        velocities = model.get("velocities") or [("v" + q[1:] if q.startswith("x") and q != "x" else
+                                                   "v" if q == "x" else q + "_dot") for q in coords]
+        return coords + list(velocities) + list(model.get("auxiliary", []))
+    from . import MODELS
+
+    return next((list(c.state_names) for c in MODELS if c().kind == model.get("kind")), ["x", "v"])
+
+
 def _hz(omega: float, f_n: float) -> str:
     return f"{omega:.5f} ({omega * f_n:.3f} Hz)"
 
@@ -98,7 +115,7 @@ class EnsembleResult(Result):
 
     def summary(self) -> str:
         s, st = self["settings"], self["statistics"]
-        text = (f"{s['model']['kind']} sigma={s['sigma']:g}, Omega={s['model']['Omega']:g}, start {s['start']}, "
+        text = (f"{s['model']['kind']} sigma={s['sigma']:g}, Omega={model_omega(s['model']):g}, start {s['start']}, "
                 f"{s['trials']} trials x {s['periods']} periods, {s['scheme']} dt_eff={s['dt_eff']:.6g}, "
                 f"seed {s['seed']}: escaped {st['escaped']}, censored {st['censored']}, diverged {st['diverged']}; "
                 f"median escape period {_quantile(st['median_escape_period'])}; rate {_rate(st['escape_rate'])}")
@@ -204,7 +221,7 @@ class QuasipotentialRun(Result):
 
     def summary(self) -> str:
         parts = [f"{d} U = {self[d]['barrier']:.6g}" for d in ("high_to_low", "low_to_high") if d in self]
-        return f"{self['model']['kind']} Omega={self['model']['Omega']:g}: " + ", ".join(parts)
+        return f"{self['model']['kind']} Omega={model_omega(self['model']):g}: " + ", ".join(parts)
 
 
 class PathResult(Result):

@@ -379,16 +379,16 @@ def _frequency_response_result(ax, fr):
 
 
 def _basins_result(ax, b):
-    from . import MODELS
+    from ._results import model_omega, model_state_names
 
     s = b["settings"]
-    names = next((list(c.state_names) for c in MODELS if c().kind == b["model"]["kind"]), ["x", "v"])
+    names = model_state_names(b["model"])
     axes = (s.get("x_axis", names[0]), s.get("v_axis", names[len(names) // 2]))
     i, j = names.index(axes[0]), names.index(axes[1])
     through = f", through {s['through']}" if s.get("through") else ""
     handles = basins(ax, b["labels"], b["x"], b["v"], list(b["legend"]),
                      [(a["name"], (a["section_point"][i], a["section_point"][j])) for a in b["attractors"]],
-                     title=f"Basins at $\\Omega$ = {b['model']['Omega']:g}, section phase "
+                     title=f"Basins at $\\Omega$ = {model_omega(b['model']):g}, section phase "
                            f"{s['section_phase']:g}{through}", axes=axes)
     ax.legend(handles=handles, fontsize=8, loc="upper right", framealpha=0.9)
 

@@ -96,6 +96,7 @@ def test_python_polynomial_runs_like_the_compiled_model():
     assert a["trials"]["periods"].tolist() == b["trials"]["periods"].tolist()
     assert a["trials"]["outcome"].tolist() == b["trials"]["outcome"].tolist()
     assert np.allclose(a["trials"]["x"], b["trials"]["x"], rtol=0, atol=1e-7)
+    assert "polynomial sigma=0.006, Omega=0.9" in repr(b)  # the result reads a run-time model's record
     assert pickle.loads(pickle.dumps(m)) == m
     assert escapade.model_from_dict(m.to_dict()) == m
     changed = m.replace(eta=0.01)
@@ -111,6 +112,13 @@ def test_the_run_time_duffing_has_the_compiled_basins_folds_and_barrier_in_any_c
     grid = dict(nx=41, nv=41, x_min=-0.4, x_max=0.4, v_min=-0.4, v_max=0.4, progress=False)
     bm, bd = escapade.basins(m, **grid), escapade.basins(d, **grid)
     assert np.array_equal(bm["labels"], bd["labels"])
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots()
+    escapade.plot.draw([bm], ax=ax)  # the run-time model's basins drawn with its own axis names
+    assert "$x$" in ax.get_xlabel() and "0.9" in ax.get_title()
+    plt.close(fig)
     fm = escapade.frequency_response(m, omega_min=0.8, omega_max=1.0)
     fd = escapade.frequency_response(d, omega_min=0.8, omega_max=1.0)
     folds = lambda r: sorted(f["Omega"] for f in r["folds"])  # noqa: E731

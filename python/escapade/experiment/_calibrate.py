@@ -10,7 +10,7 @@ import math
 import numpy as np
 from scipy import stats
 
-from .._results import Result
+from .._results import Result, model_omega
 from ._likelihood import Frequency, model_quantile, trial_statistics
 from ._maps import MAPS, PARAMETERS, Fitter, Problem, map_parameters, parametrization, profile_interval, \
     start_coordinates
@@ -41,7 +41,7 @@ class CalibrationGrid(Result):
 
 def _run_record(run, f_n):
     s, st, t = run["settings"], run["statistics"], run["trials"]
-    return dict(sigma=float(s["sigma"]), Omega=float(s["model"]["Omega"]), f_hz=float(s["model"]["Omega"]) * f_n,
+    return dict(sigma=float(s["sigma"]), Omega=float(model_omega(s["model"])), f_hz=float(model_omega(s["model"])) * f_n,
                 tail_start=float(s["tail_start"]), periods=int(s["periods"]), seed=int(s["seed"]),
                 trials=dict(outcome=np.asarray(t["outcome"]), periods=np.asarray(t["periods"], np.int64)),
                 median=dict(st["median_escape_period"]), escaped=int(st["escaped"]), censored=int(st["censored"]),
