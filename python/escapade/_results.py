@@ -28,11 +28,8 @@ def model_omega(model: dict) -> float:
 
 def model_state_names(model: dict) -> list:
     """A record's model's state components by name: a run-time model's own, else the class's."""
-    if model.get("kind") == "polynomial":
-        coords = list(model["coordinates"])
-        velocities = model.get("velocities") or [("v" + q[1:] if q.startswith("x") and q != "x" else
-                                                   "v" if q == "x" else q + "_dot") for q in coords]
-        return coords + list(velocities) + list(model.get("auxiliary", []))
+    if model.get("kind") == "polynomial":  # every record names its velocities
+        return list(model["coordinates"]) + list(model["velocities"]) + list(model.get("auxiliary", []))
     from . import MODELS
 
     return next((list(c.state_names) for c in MODELS if c().kind == model.get("kind")), ["x", "v"])

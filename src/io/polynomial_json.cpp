@@ -103,8 +103,6 @@ class Parser {
   Poly product() {
     Poly p = unary();
     for (;;) {
-      skip();
-      if (i_ + 1 < s_.size() && s_[i_] == '*' && s_[i_ + 1] == '*') return p;  // a power: power() takes it
       if (eat('*')) {
         p = multiply(p, unary());
       } else if (eat('/')) {
@@ -195,7 +193,6 @@ class Parser {
       for (const std::string& n : states_) known += (known.empty() ? "" : ", ") + n;
       std::string params;
       for (const std::string& n : parameters_) params += (params.empty() ? "" : ", ") + n;
-      --i_;
       i_ = start;
       fail("'" + quote_for_message(name) + "' is neither a state (" + known + ") nor a parameter (" + params + ")");
     }
