@@ -14,6 +14,7 @@
 // One type per state shape (Polynomial<Dof, Aux>, registered in models/registry.hpp); each holds
 // its parameters' values and the terms' coefficients for them, and shares the parsed spec.
 #include "escapade/core/system.hpp"
+#include "escapade/models/rest_guesses.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -215,120 +216,53 @@ struct Polynomial {
     return l;
   }
 
+  // The file's guesses, then those from the rest states of the unforced system (models/rest_guesses.hpp).
   std::vector<State> orbit_guesses() const {
     std::vector<State> out;
     if (!spec_) return out;
     for (const std::vector<double>& g : spec_->guesses) out.push_back(Eigen::Map<const State>(g.data()));
-    for (const State& e : equilibria()) {
-      if (!stable_rest(e)) continue;  // a hilltop's forced orbits lie past the runaway barrier
-      out.push_back(e);
-      // The linear response about the rest state, and larger copies of it (a strongly nonlinear
-      // branch lies further out along the same direction).
-      const State r = linear_response(e);
-      for (double s : {1.0, 2.0, 4.0, 8.0}) out.push_back(e + s * r);
-    }
+    const Polynomial off = unforced();
+    const std::vector<State> rest = rest_state_guesses<Dof, dim>(
+        [&](const State& x) { return off.rates_at(x); }, [&](const State& x) { return off.jacobian(0.0, x); },
+        [&](const State& e) { return first_harmonic(off, e); }, Omega);
+    out.insert(out.end(), rest.begin(), rest.end());
+    for (const State& g : settled_guesses(*this, rest)) out.push_back(g);
     return out;
   }
 
-  // The file's range, else from a quarter below the lowest to twice the highest of Omega and the
-  // rest states' linear frequencies.
+  // The file's range, else from the rest states' linear frequencies (models/rest_guesses.hpp).
   std::array<double, 2> response_range() const {
     if (spec_ && std::isfinite(spec_->response_range[0])) return spec_->response_range;
-    double lo = Omega, hi = Omega;
-    for (const State& e : equilibria()) {
-      if (!stable_rest(e)) continue;
-      const auto lambda = Eigen::EigenSolver<Eigen::Matrix<double, dim, dim>>(jacobian_at_rest(e), false).eigenvalues();
-      for (int i = 0; i < dim; ++i)
-        if (std::abs(lambda[i].imag()) > 1e-9) {
-          lo = std::min(lo, std::abs(lambda[i].imag()));
-          hi = std::max(hi, std::abs(lambda[i].imag()));
-        }
-    }
-    return {0.75 * lo, 2.0 * hi};
-  }
-
-  // Whether the unforced system's rest state e attracts (every eigenvalue in the left half-plane).
-  bool stable_rest(const State& e) const {
-    const auto lambda = Eigen::EigenSolver<Eigen::Matrix<double, dim, dim>>(jacobian_at_rest(e), false).eigenvalues();
-    for (int i = 0; i < dim; ++i)
-      if (!(lambda[i].real() < 0.0)) return false;
-    return true;
-  }
-
-  // The rest states of the unforced system (v = 0, the forcing off), by Newton from the origin and
-  // points on each coordinate axis.
-  std::vector<State> equilibria() const {
-    std::vector<State> found;
-    std::vector<State> starts{State::Zero()};
-    for (int i = 0; i < Dof; ++i)
-      for (double s : {-4.0, -2.0, -1.0, -0.5, 0.5, 1.0, 2.0, 4.0}) {
-        State x = State::Zero();
-        x[i] = s;
-        starts.push_back(x);
-      }
-    constexpr int n = Dof + Aux;  // the unknowns: q and w (v = 0)
-    for (State x : starts) {
-      bool ok = false;
-      for (int it = 0; it < 60; ++it) {
-        const State f = unforced_rates(x);
-        Eigen::Matrix<double, n, 1> g;
-        for (int r = 0; r < n; ++r) g[r] = f[Dof + r];
-        if (!g.allFinite()) break;
-        if (g.norm() < 1e-13) {
-          ok = true;
-          break;
-        }
-        const Eigen::Matrix<double, dim, dim> jf = jacobian_at_rest(x);
-        Eigen::Matrix<double, n, n> a;
-        for (int r = 0; r < n; ++r)
-          for (int c = 0; c < n; ++c) a(r, c) = jf(Dof + r, c < Dof ? c : 2 * Dof + (c - Dof));
-        const Eigen::FullPivLU<Eigen::Matrix<double, n, n>> lu(a);
-        if (!lu.isInvertible()) break;
-        const Eigen::Matrix<double, n, 1> d = lu.solve(g);
-        for (int c = 0; c < n; ++c) x[c < Dof ? c : 2 * Dof + (c - Dof)] -= d[c];
-        if (x.norm() > 1e6) break;
-      }
-      if (!ok) continue;
-      bool known = false;
-      for (const State& e : found) known = known || (e - x).norm() < 1e-8 * (1.0 + x.norm());
-      if (!known) found.push_back(x);
-    }
-    return found;
+    const Polynomial off = unforced();
+    return rest_frequency_range<Dof, dim>([&](const State& x) { return off.rates_at(x); },
+                                          [&](const State& x) { return off.jacobian(0.0, x); }, Omega);
   }
 
  private:
-  State unforced_rates(const State& x) const {
+  Polynomial unforced() const {
+    Polynomial off = *this;
+    off.harmonics_ = 0;
+    return off;
+  }
+  State rates_at(const State& x) const {
     double f[forcing_dim] = {};
     State dy;
     rates(f, x, dy);
     return dy;
   }
-  Eigen::Matrix<double, dim, dim> jacobian_at_rest(const State& x) const {
-    Polynomial unforced = *this;
-    unforced.harmonics_ = 0;
-    return unforced.jacobian(0.0, x);
-  }
-  // The phase-0 point of the linear forced response about rest state e: X = Re(A e^{i theta}) with
-  // (i Omega - J) A = b, b the forcing's first harmonic (cos theta - i sin theta: b = c_cos - i c_sin).
-  State linear_response(const State& e) const {
+  // The forcing's first harmonic at e: the rates with cos theta = 1, and with sin theta = 1, less
+  // the unforced ones (b = c_cos - i c_sin).
+  Eigen::Matrix<std::complex<double>, dim, 1> first_harmonic(const Polynomial& off, const State& e) const {
     double fc[forcing_dim] = {}, fs[forcing_dim] = {};
     fc[0] = 1.0;
     fs[1] = 1.0;
-    Polynomial off = *this;
-    off.harmonics_ = 0;
-    State b0, bc, bs;
-    off.rates(std::array<double, forcing_dim>{}.data(), e, b0);
+    State bc, bs;
     rates(fc, e, bc);
     rates(fs, e, bs);
+    const State b0 = off.rates_at(e);
     Eigen::Matrix<std::complex<double>, dim, 1> b;
     for (int i = 0; i < dim; ++i) b[i] = std::complex<double>(bc[i] - b0[i], -(bs[i] - b0[i]));
-    Eigen::Matrix<std::complex<double>, dim, dim> a =
-        std::complex<double>(0.0, Omega) * Eigen::Matrix<std::complex<double>, dim, dim>::Identity() -
-        jacobian_at_rest(e).template cast<std::complex<double>>();
-    const Eigen::Matrix<std::complex<double>, dim, 1> amp = a.fullPivLu().solve(b);
-    State out;
-    for (int i = 0; i < dim; ++i) out[i] = amp[i].real();
-    return out.allFinite() ? out : State::Zero();
+    return b;
   }
 
   // The spec's terms as flat tables at the parameters' values (what rates reads).
