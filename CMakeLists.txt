@@ -93,6 +93,23 @@ target_compile_definitions(escapade_core INTERFACE EIGEN_MAX_STATIC_ALIGN_BYTES=
 if(ESCAPADE_NATIVE)
   add_compile_options(-march=native)
 endif()
+# A build for one model of your own (docs/howto/new_model.md, examples/own_model): the library and
+# the commands instantiated for that model and the paper's Duffing only, a few minutes instead of
+# every shipped model's half hour. The tests, benchmarks and Python module need every model: off.
+set(ESCAPADE_USER_MODEL "" CACHE STRING "The C++ type (in namespace escapade) of a model of your own to build for alone")
+set(ESCAPADE_USER_MODEL_HEADER "" CACHE FILEPATH "The header defining ESCAPADE_USER_MODEL")
+if(ESCAPADE_USER_MODEL)
+  if(NOT IS_ABSOLUTE "${ESCAPADE_USER_MODEL_HEADER}" OR NOT EXISTS "${ESCAPADE_USER_MODEL_HEADER}")
+    message(FATAL_ERROR "escapade: ESCAPADE_USER_MODEL=${ESCAPADE_USER_MODEL} needs ESCAPADE_USER_MODEL_HEADER, the "
+                        "absolute path of the header defining it (given: '${ESCAPADE_USER_MODEL_HEADER}')")
+  endif()
+  target_compile_definitions(escapade_core INTERFACE "ESCAPADE_USER_MODEL=${ESCAPADE_USER_MODEL}"
+                             "ESCAPADE_USER_MODEL_HEADER=\"${ESCAPADE_USER_MODEL_HEADER}\"")
+  set(ESCAPADE_BUILD_TESTS OFF)
+  set(ESCAPADE_BUILD_BENCH OFF)
+  set(ESCAPADE_BUILD_PYTHON OFF)
+  message(STATUS "escapade: built for ${ESCAPADE_USER_MODEL} (and duffing) alone; no tests, benchmarks or Python module")
+endif()
 
 # --- escapade::escapade: ensemble runner, statistics, output ----------------------------------
 # The library in two parts: escapade_mc, what escape_mc needs (the Monte Carlo, the landscape and

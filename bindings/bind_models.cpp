@@ -8,7 +8,10 @@
 
 #include <pybind11/stl.h>
 
+#include <cstdint>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace escapade::bindings {
 
@@ -69,27 +72,83 @@ void bind_model_common(py::class_<S>& c, const char* name) {
       },
       py::arg("other"));
   // Pickled as (the class, (its dict,)): every protocol, 0 and 1 included, rebuilds it by calling
-  // the class on the dict (pybind11's own pickle support needs protocol 2).
-  c.def("__reduce__", [](const py::object& self) {
-    return py::make_tuple(py::type::of(self), py::make_tuple(to_python(to_json(self.cast<const S&>()))));
+  // the class on the dict (pybind11's own pickle support needs protocol 2). A function model is
+  // rebuilt from its function (escapade._python_model does).
+  if constexpr (!is_function_model<S>::value)
+    c.def("__reduce__", [](const py::object& self) {
+      return py::make_tuple(py::type::of(self), py::make_tuple(to_python(to_json(self.cast<const S&>()))));
+    });
+}
+
+// A function model's spec from what escapade.python_model() checked and compiled: the record (its
+// names, noise, guesses and what made it), the parameters in the order the function reads them, the
+// function's address and the Python object that keeps it alive.
+template <class S>
+S function_model(const py::dict& record, const std::vector<std::string>& parameters, const std::vector<double>& values,
+                 const std::vector<std::string>& help, const std::vector<double>& noise,
+                 const std::vector<std::vector<double>>& guesses, const std::vector<double>& response_range,
+                 std::uintptr_t address, const py::object& owner) {
+  auto spec = std::make_shared<FunctionModelSpec>();
+  const nlohmann::json j = to_json_value(record);
+  spec->dof = S::dof;
+  for (const char* key : {"coordinates", "velocities"})
+    for (const auto& n : j.at(key)) spec->states.push_back(n.get<std::string>());
+  if (int(spec->states.size()) != S::dim) throw std::invalid_argument(std::string(S::kind) + ": wrong number of state names");
+  if (parameters.size() != values.size() || help.size() != values.size())
+    throw std::invalid_argument(std::string(S::kind) + ": one value and one help line per parameter");
+  spec->parameters = parameters;
+  spec->defaults = values;
+  spec->help = help;
+  spec->omega = -1;
+  for (std::size_t i = 0; i < parameters.size(); ++i)
+    if (parameters[i] == "Omega") spec->omega = int(i);
+  if (spec->omega < 0) throw std::invalid_argument(std::string(S::kind) + ": the parameters need Omega, the forcing frequency");
+  if (int(noise.size()) != S::dof * S::dof) throw std::invalid_argument(std::string(S::kind) + ": the noise is a dof x dof matrix");
+  spec->noise = noise;
+  for (const auto& g : guesses)
+    if (int(g.size()) != S::dim) throw std::invalid_argument(std::string(S::kind) + ": a guess holds every state component");
+  spec->guesses = guesses;
+  if (response_range.size() == 2) spec->response_range = {response_range[0], response_range[1]};
+  spec->acceleration = reinterpret_cast<AccelerationFunction>(address);
+  // The owner is released with the GIL held, from whichever thread drops the last copy.
+  spec->owner = std::shared_ptr<const void>(new py::object(owner), [](const void* p) {
+    if (!Py_IsInitialized()) return;  // the interpreter is gone: nothing left to release
+    py::gil_scoped_acquire gil;
+    delete static_cast<const py::object*>(p);
   });
+  spec->record = j.dump();
+  S model(spec);
+  validate_model(model);
+  return model;
 }
 
 // A run-time model (models/polynomial.hpp): built from its equations' dict; its parameters are
 // the dict's, read as attributes and changed by replace().
 template <class S>
 void bind_runtime_model(py::module_& m, const char* name) {
-  const std::string doc = std::string("A run-time polynomial model (") + std::to_string(S::dof) + " coordinate(s), " +
-                          std::to_string(S::dim - 2 * S::dof) + " auxiliary state(s)); build it with escapade.polynomial()"
-                          " or model_from_dict() from its dict:\n"
-                          "{'kind': 'polynomial', 'coordinates': [...], 'parameters': {...}, 'equations': {...}, ...}";
+  const std::string doc =
+      is_function_model<S>::value
+          ? std::string("A model from a Python function (") + std::to_string(S::dof) +
+                " coordinate(s)): its accelerations a(q, v, theta, parameters); build it with escapade.python_model()"
+          : std::string("A run-time polynomial model (") + std::to_string(S::dof) + " coordinate(s), " +
+                std::to_string(S::dim - 2 * S::dof) + " auxiliary state(s)); build it with escapade.polynomial()"
+                " or model_from_dict() from its dict:\n"
+                "{'kind': 'polynomial', 'coordinates': [...], 'parameters': {...}, 'equations': {...}, ...}";
   py::class_<S> c(m, name, doc.c_str());
-  c.def(py::init([](const py::dict& spec) {
-          S model = model_from_json<S>(to_json_value(spec), "polynomial model");
-          validate_model(model);
-          return model;
-        }),
-        py::arg("spec"), "The model from its dict (a record's 'model').");
+  if constexpr (is_function_model<S>::value) {
+    c.def(py::init(&function_model<S>), py::arg("record"), py::arg("parameters"), py::arg("values"), py::arg("help"),
+          py::arg("noise"), py::arg("guesses"), py::arg("response_range"), py::arg("address"), py::arg("owner"),
+          "Built by escapade.python_model(), which checks and compiles the function.");
+    c.def_property_readonly("function_owner", [](const S& s) { return *static_cast<const py::object*>(s.spec().owner.get()); },
+                            "the Python object holding the function (escapade._python_model's)");
+  } else {
+    c.def(py::init([](const py::dict& spec) {
+            S model = model_from_json<S>(to_json_value(spec), "polynomial model");
+            validate_model(model);
+            return model;
+          }),
+          py::arg("spec"), "The model from its dict (a record's 'model').");
+  }
   c.def_property_readonly_static("kind", [](const py::object&) { return S::kind; }, "the model's name in the registry");
   c.def_property_readonly("state_names", [](const S& s) { return state_names(s); }, "the state's components, in order");
   c.def_property_readonly("parameters", [](const S& s) {

@@ -127,6 +127,7 @@ inline nlohmann::json to_json_value(const py::handle& h) {
     return j;
   }
   if (h.is_none()) return nullptr;
+  if (py::isinstance<py::array>(h)) return to_json_value(h.attr("tolist")());  // a record's rows, as results hold them
   if (py::hasattr(h, "__float__")) return h.cast<double>();  // numpy scalars
   throw std::invalid_argument("cannot read " + py::repr(h).cast<std::string>() + " as a number or a string");
 }

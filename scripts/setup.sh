@@ -38,14 +38,15 @@ fi
 
 # mypy (stubtest) and pybind11-stubgen check python/escapade/_core.pyi against the module; the
 # stub is pybind11-stubgen's output, so its version is pinned (scripts/stubs.sh regenerates it).
-# jsonschema, sphinx, furo, myst-nb and ipykernel: the output schemas' and the site's tests.
+# jsonschema, sphinx, furo, myst-nb and ipykernel: the output schemas' and the site's tests; numba
+# compiles the Python models' functions (escapade.python_model).
 python_packages=(numpy scipy pytest pybind11 scikit-build-core matplotlib tqdm pandas xarray mypy pybind11-stubgen==3.0.0
-                 jsonschema sphinx furo myst-nb ipykernel)
+                 jsonschema sphinx furo myst-nb ipykernel numba)
 if [ ! -x .venv/bin/python ]; then
   echo "setup: creating the virtual environment .venv" >&2
   python3 -m venv .venv
 fi
-if ! .venv/bin/python -c "import numpy, scipy, pytest, pybind11, scikit_build_core, matplotlib, tqdm, pandas, xarray, mypy, pybind11_stubgen, jsonschema, sphinx, furo, myst_nb, ipykernel" 2>/dev/null; then
+if ! .venv/bin/python -c "import numpy, scipy, pytest, pybind11, scikit_build_core, matplotlib, tqdm, pandas, xarray, mypy, pybind11_stubgen, jsonschema, sphinx, furo, myst_nb, ipykernel, numba" 2>/dev/null; then
   echo "setup: installing Python packages: ${python_packages[*]}" >&2
   .venv/bin/python -m pip install -q --upgrade pip
   .venv/bin/python -m pip install -q "${python_packages[@]}"
@@ -58,6 +59,6 @@ if ! .venv/bin/python -m pip show -q escapade >/dev/null 2>&1; then
   echo "setup: installing escapade into .venv (editable; builds the C++ in build/)" >&2
   CMAKE_GENERATOR=Ninja .venv/bin/python -m pip install -q --no-build-isolation --no-deps -e . \
     -Cbuild-dir=build -Ccmake.define.ESCAPADE_BUILD_TESTS=ON -Ccmake.define.ESCAPADE_BUILD_BENCH=ON \
-    -Ccmake.define.ESCAPADE_BUILD_PYTHON=ON \
+    -Ccmake.define.ESCAPADE_BUILD_PYTHON=ON -Ccmake.define.ESCAPADE_MPI=AUTO \
     -Ccmake.define.ESCAPADE_NATIVE=ON
 fi

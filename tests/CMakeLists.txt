@@ -18,8 +18,11 @@ add_executable(numeric_tests numeric/test_normals.cpp numeric/test_euler_maruyam
                numeric/test_cvodes.cpp numeric/test_basins.cpp numeric/test_sysid.cpp
                numeric/test_sysid_simulation.cpp numeric/test_quasipotential.cpp
                numeric/test_models.cpp numeric/test_schemes.cpp numeric/test_strong_order.cpp numeric/test_ams.cpp
-               numeric/test_duffing_array.cpp numeric/test_prefactor.cpp numeric/test_polynomial.cpp)
+               numeric/test_duffing_array.cpp numeric/test_prefactor.cpp numeric/test_polynomial.cpp
+               numeric/test_function_model.cpp)
 target_link_libraries(numeric_tests PRIVATE escapade_test_main escapade::escapade)
+# The compiled model of examples/own_model, checked against the same equations at run time.
+target_include_directories(numeric_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/own_model)
 # Catch's [slow] tag is CTest's label slow too (ctest -LE slow leaves them out).
 catch_discover_tests(numeric_tests TEST_SPEC "~[slow]" PROPERTIES LABELS numeric)
 catch_discover_tests(numeric_tests TEST_SPEC "[slow]" PROPERTIES LABELS slow)

@@ -212,6 +212,27 @@ def model_schema() -> dict:
             "guesses": {"type": "array", "items": {"type": "array", "items": {"type": "number"}},
                         "description": "phase-0 states the orbit search starts from, besides its own"},
         }})
+    branches.append({
+        "title": "python", "type": "object", "required": ["kind", "coordinates", "parameters", "function", "jit"],
+        "additionalProperties": False,
+        "properties": {
+            "kind": {"enum": ["python", "python2"],
+                     "description": "a model from a Python function of 1 or 2 coordinates (escapade.python_model)"},
+            "coordinates": {**names, "description": "the displacements' names"},
+            "velocities": {**names, "description": "the velocities' names, one per coordinate"},
+            "parameters": {"type": "object", "additionalProperties": {"type": "number"},
+                           "description": "every parameter by name, Omega among them, at the run's values"},
+            "help": {**formulas, "description": "a line describing each parameter"},
+            "noise": {"type": "array", "items": {"type": "array", "items": {"type": "number"}},
+                      "description": "the velocities' diffusion matrix G (sigma G dW)"},
+            "guesses": {"type": "array", "items": {"type": "array", "items": {"type": "number"}},
+                        "description": "phase-0 states the orbit search starts from, instead of its own"},
+            "response_range": {"type": ["array", "null"], "items": {"type": "number"},
+                               "description": "the Omega range the landscape's continuation covers (null: its own)"},
+            "function": {"type": "string", "description": "the acceleration function, module.qualified_name"},
+            "source": {"type": ["string", "null"], "description": "its source text, where Python could read it"},
+            "jit": {"enum": ["numba", "python"], "description": "compiled by numba, or run in the interpreter"},
+        }})
     return {"description": "The model: its kind and parameters (what --model FILE and escapade.model_from_dict "
                            "read back; sysid's fitted model has no Omega).",
             "oneOf": branches}

@@ -21,6 +21,8 @@ from ._core import (  # noqa: F401
     Polynomial1,
     Polynomial1W,
     Polynomial2,
+    PythonModel1,
+    PythonModel2,
     __version__,
     continued_orbits,
     defaults,
@@ -50,10 +52,18 @@ from ._api import (  # noqa: F401
     trial_protocol,
 )
 from ._polynomial import polynomial  # noqa: F401
+from ._python_model import SlowModelWarning, python_model, raises_model_errors as _raises_model_errors  # noqa: F401
 from . import plot  # noqa: F401  (matplotlib is imported only when a function draws)
 from ._load import load  # noqa: F401
 from ._statistics import BarrierFitResult, barrier_fit, escape_statistics  # noqa: F401
 from ._rare import RareEventResult, rare_event_rate  # noqa: F401
+
+# Every function taking a model raises the error a Python model's function raised during it.
+for _name in ("attractors", "basins", "continuation", "frequency_response", "quasipotential", "quasipotential_curve",
+              "replay_trial", "run_ensemble", "landscape", "periodic_orbits", "shoot", "continued_orbits",
+              "rare_event_rate"):
+    globals()[_name] = _raises_model_errors(globals()[_name])
+del _name
 from ._results import (  # noqa: F401
     BasinsResult,
     EnsembleResult,

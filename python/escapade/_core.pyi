@@ -932,6 +932,116 @@ class Polynomial1W:
         """
         the state's components, in order
         """
+class PythonModel1:
+    """
+    A model from a Python function (1 coordinate(s)): its accelerations a(q, v, theta, parameters); build it with escapade.python_model()
+    """
+    __hash__: typing.ClassVar[None] = None  # type: ignore[assignment]
+    dim: typing.ClassVar[int] = 2
+    kind: typing.ClassVar[str] = 'python'
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __getattr__(self, arg0: str) -> float:
+        ...
+    def __init__(self, record: dict, parameters: collections.abc.Sequence[str], values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], help: collections.abc.Sequence[str], noise: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], guesses: collections.abc.Sequence[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]], response_range: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], address: typing.SupportsInt | typing.SupportsIndex, owner: typing.Any) -> None:
+        """
+        Built by escapade.python_model(), which checks and compiles the function.
+        """
+    def __repr__(self) -> str:
+        ...
+    def drift(self, t: typing.SupportsFloat | typing.SupportsIndex, state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        f(t, X), the noise-free vector field: the model's one force law, as the library evaluates it
+        (for an integrator of one's own: scipy's solve_ivp(model.drift, ...)).
+        """
+    def replace(self, **kwargs) -> PythonModel1:
+        """
+        A copy with the given parameters changed.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        {'kind': ..., every parameter}
+        """
+    @property
+    def Omega(self) -> float:
+        """
+        forcing frequency
+        """
+    @property
+    def function_owner(self) -> typing.Any:
+        """
+        the Python object holding the function (escapade._python_model's)
+        """
+    @property
+    def parameters(self) -> list[str]:
+        """
+        the parameters' names
+        """
+    @property
+    def period(self) -> float:
+        """
+        forcing period 2 pi / Omega
+        """
+    @property
+    def state_names(self) -> list[str]:
+        """
+        the state's components, in order
+        """
+class PythonModel2:
+    """
+    A model from a Python function (2 coordinate(s)): its accelerations a(q, v, theta, parameters); build it with escapade.python_model()
+    """
+    __hash__: typing.ClassVar[None] = None  # type: ignore[assignment]
+    dim: typing.ClassVar[int] = 4
+    kind: typing.ClassVar[str] = 'python2'
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __getattr__(self, arg0: str) -> float:
+        ...
+    def __init__(self, record: dict, parameters: collections.abc.Sequence[str], values: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], help: collections.abc.Sequence[str], noise: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], guesses: collections.abc.Sequence[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]], response_range: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], address: typing.SupportsInt | typing.SupportsIndex, owner: typing.Any) -> None:
+        """
+        Built by escapade.python_model(), which checks and compiles the function.
+        """
+    def __repr__(self) -> str:
+        ...
+    def drift(self, t: typing.SupportsFloat | typing.SupportsIndex, state: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        f(t, X), the noise-free vector field: the model's one force law, as the library evaluates it
+        (for an integrator of one's own: scipy's solve_ivp(model.drift, ...)).
+        """
+    def replace(self, **kwargs) -> PythonModel2:
+        """
+        A copy with the given parameters changed.
+        """
+    def to_dict(self) -> typing.Any:
+        """
+        {'kind': ..., every parameter}
+        """
+    @property
+    def Omega(self) -> float:
+        """
+        forcing frequency
+        """
+    @property
+    def function_owner(self) -> typing.Any:
+        """
+        the Python object holding the function (escapade._python_model's)
+        """
+    @property
+    def parameters(self) -> list[str]:
+        """
+        the parameters' names
+        """
+    @property
+    def period(self) -> float:
+        """
+        forcing period 2 pi / Omega
+        """
+    @property
+    def state_names(self) -> list[str]:
+        """
+        the state's components, in order
+        """
 @typing.overload
 def attractors(model: Duffing, *, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
     """
@@ -990,6 +1100,20 @@ def attractors(model: Polynomial2, *, start: str = 'high', to: collections.abc.S
     """
 @typing.overload
 def attractors(model: Polynomial1W, *, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
+    """
+    The escape problem: every orbit at Omega by name, the start attractor, the destinations and their
+    capture balls: escape_mc's 'problem' {start, to, attractors {<name>: orbit}, landscape,
+    escape_criterion}; ValueError when start or a destination names no stable orbit.
+    """
+@typing.overload
+def attractors(model: PythonModel1, *, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
+    """
+    The escape problem: every orbit at Omega by name, the start attractor, the destinations and their
+    capture balls: escape_mc's 'problem' {start, to, attractors {<name>: orbit}, landscape,
+    escape_criterion}; ValueError when start or a destination names no stable orbit.
+    """
+@typing.overload
+def attractors(model: PythonModel2, *, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> typing.Any:
     """
     The escape problem: every orbit at Omega by name, the start attractor, the destinations and their
     capture balls: escape_mc's 'problem' {start, to, attractors {<name>: orbit}, landscape,
@@ -1112,6 +1236,30 @@ def basins(model: Polynomial1W, *, nx: typing.SupportsInt | typing.SupportsIndex
     single coordinates {name: value}.
     """
 @typing.overload
+def basins(model: PythonModel1, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, x_axis: str = '', v_axis: str = '', through: str = '', at: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex] = {}, progress: typing.Any = None) -> dict:
+    """
+    Basins of attraction on the section at `phase`: the basins command's JSON {version, model, settings,
+    axes, attractors, period_one_orbits, legend, fractions, counts, undetermined, interrupted, seconds}
+    with labels (nv x nx uint8, labels[i, j] for (x[j], v[i]): one label per stable orbit (see
+    'legend'), then diverged, then undetermined), x and v as numpy arrays. Releases the GIL;
+    progress(done, total) counts decided grid points; Ctrl-C stops the run. The slice: x_axis and
+    v_axis name its coordinates (default q_0, q_0'), through names the orbit whose section point
+    it passes through (default: none, others 0; several beams: the first stable orbit), at sets
+    single coordinates {name: value}.
+    """
+@typing.overload
+def basins(model: PythonModel2, *, nx: typing.SupportsInt | typing.SupportsIndex = 401, nv: typing.SupportsInt | typing.SupportsIndex = 401, x_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, x_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_min: typing.SupportsFloat | typing.SupportsIndex = -1.5, v_max: typing.SupportsFloat | typing.SupportsIndex = 1.5, phase: typing.SupportsFloat | typing.SupportsIndex = 0.0, max_periods: typing.SupportsInt | typing.SupportsIndex = 3000, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, threads: typing.SupportsInt | typing.SupportsIndex = 0, x_axis: str = '', v_axis: str = '', through: str = '', at: collections.abc.Mapping[str, typing.SupportsFloat | typing.SupportsIndex] = {}, progress: typing.Any = None) -> dict:
+    """
+    Basins of attraction on the section at `phase`: the basins command's JSON {version, model, settings,
+    axes, attractors, period_one_orbits, legend, fractions, counts, undetermined, interrupted, seconds}
+    with labels (nv x nx uint8, labels[i, j] for (x[j], v[i]): one label per stable orbit (see
+    'legend'), then diverged, then undetermined), x and v as numpy arrays. Releases the GIL;
+    progress(done, total) counts decided grid points; Ctrl-C stops the run. The slice: x_axis and
+    v_axis name its coordinates (default q_0, q_0'), through names the orbit whose section point
+    it passes through (default: none, others 0; several beams: the first stable orbit), at sets
+    single coordinates {name: value}.
+    """
+@typing.overload
 def continuation(model: Duffing, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024, start: str = '', follow_branches: bool = True) -> dict:
     """
     The period-1 orbits continued in any continuable parameter (F, beta, kappa, ...) over [lower, upper],
@@ -1193,6 +1341,24 @@ def continuation(model: Polynomial1W, parameter: str, lower: typing.SupportsFloa
     branch_point, direction, points, complete, covered}, their points in 'curve' after the curve's.
     """
 @typing.overload
+def continuation(model: PythonModel1, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024, start: str = '', follow_branches: bool = True) -> dict:
+    """
+    The period-1 orbits continued in any continuable parameter (F, beta, kappa, ...) over [lower, upper],
+    as frequency_response gives them for Omega, from the orbit named `start` in the landscape at
+    `lower` ("": the lowest); special points under folds, period_doublings and branch_points; with
+    follow_branches, the branches leaving each branch point (both ways) under 'branches' {name,
+    branch_point, direction, points, complete, covered}, their points in 'curve' after the curve's.
+    """
+@typing.overload
+def continuation(model: PythonModel2, parameter: str, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex, *, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024, start: str = '', follow_branches: bool = True) -> dict:
+    """
+    The period-1 orbits continued in any continuable parameter (F, beta, kappa, ...) over [lower, upper],
+    as frequency_response gives them for Omega, from the orbit named `start` in the landscape at
+    `lower` ("": the lowest); special points under folds, period_doublings and branch_points; with
+    follow_branches, the branches leaving each branch point (both ways) under 'branches' {name,
+    branch_point, direction, points, complete, covered}, their points in 'curve' after the curve's.
+    """
+@typing.overload
 def continued_orbits(model: Duffing) -> list:
     """
     Every period-1 orbit at model.Omega, located on the continued curve (robust near folds).
@@ -1234,6 +1400,16 @@ def continued_orbits(model: Polynomial2) -> list:
     """
 @typing.overload
 def continued_orbits(model: Polynomial1W) -> list:
+    """
+    Every period-1 orbit at model.Omega, located on the continued curve (robust near folds).
+    """
+@typing.overload
+def continued_orbits(model: PythonModel1) -> list:
+    """
+    Every period-1 orbit at model.Omega, located on the continued curve (robust near folds).
+    """
+@typing.overload
+def continued_orbits(model: PythonModel2) -> list:
     """
     Every period-1 orbit at model.Omega, located on the continued curve (robust near folds).
     """
@@ -1323,6 +1499,22 @@ def frequency_response(model: Polynomial2, *, omega_min: typing.SupportsFloat | 
     """
 @typing.overload
 def frequency_response(model: Polynomial1W, *, omega_min: typing.SupportsFloat | typing.SupportsIndex = 0.75, omega_max: typing.SupportsFloat | typing.SupportsIndex = 1.05, f_n: typing.SupportsFloat | typing.SupportsIndex = 20.0, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024) -> dict:
+    """
+    The period-1 frequency response by pseudo-arclength continuation in Omega: frequency_response's JSON
+    {version, model, method, settings, points, complete, period_map_evaluations, folds, period_doublings[,
+    bistable_range]} and its CSV's columns under 'curve' {Omega, f_hz, <state>0, amplitude, max_abs_x,
+    mu<k>_re, mu<k>_im, stability, floquet_type, branch}.
+    """
+@typing.overload
+def frequency_response(model: PythonModel1, *, omega_min: typing.SupportsFloat | typing.SupportsIndex = 0.75, omega_max: typing.SupportsFloat | typing.SupportsIndex = 1.05, f_n: typing.SupportsFloat | typing.SupportsIndex = 20.0, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024) -> dict:
+    """
+    The period-1 frequency response by pseudo-arclength continuation in Omega: frequency_response's JSON
+    {version, model, method, settings, points, complete, period_map_evaluations, folds, period_doublings[,
+    bistable_range]} and its CSV's columns under 'curve' {Omega, f_hz, <state>0, amplitude, max_abs_x,
+    mu<k>_re, mu<k>_im, stability, floquet_type, branch}.
+    """
+@typing.overload
+def frequency_response(model: PythonModel2, *, omega_min: typing.SupportsFloat | typing.SupportsIndex = 0.75, omega_max: typing.SupportsFloat | typing.SupportsIndex = 1.05, f_n: typing.SupportsFloat | typing.SupportsIndex = 20.0, max_step: typing.SupportsFloat | typing.SupportsIndex = 0.02, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 1024) -> dict:
     """
     The period-1 frequency response by pseudo-arclength continuation in Omega: frequency_response's JSON
     {version, model, method, settings, points, complete, period_map_evaluations, folds, period_doublings[,
@@ -1437,6 +1629,28 @@ def landscape(model: Polynomial1W, *, steps_per_period: typing.SupportsInt | typ
     'stable' (their names), 'index_sum' and 'complete' (the indices sum to 1 when no orbit is missing)
     with 'completeness', the check in words.
     """
+@typing.overload
+def landscape(model: PythonModel1, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    The model's landscape at model.Omega, the one escape problems, basins and the commands use: every
+    period-1 orbit the continuation in Omega crosses there and shooting from the model's guesses finds,
+    stable or not, each as
+    periodic_orbits gives it with its 'name' (the paper's high, low and saddle; an array's HL: beam 1 high,
+    beam 2 low), 'unstable_dimension', 'index' (sign det(I - M)) and 'amplitudes' per displacement;
+    'stable' (their names), 'index_sum' and 'complete' (the indices sum to 1 when no orbit is missing)
+    with 'completeness', the check in words.
+    """
+@typing.overload
+def landscape(model: PythonModel2, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    The model's landscape at model.Omega, the one escape problems, basins and the commands use: every
+    period-1 orbit the continuation in Omega crosses there and shooting from the model's guesses finds,
+    stable or not, each as
+    periodic_orbits gives it with its 'name' (the paper's high, low and saddle; an array's HL: beam 1 high,
+    beam 2 low), 'unstable_dimension', 'index' (sign det(I - M)) and 'amplitudes' per displacement;
+    'stable' (their names), 'index_sum' and 'complete' (the indices sum to 1 when no orbit is missing)
+    with 'completeness', the check in words.
+    """
 def model_from_dict(record: dict) -> typing.Any:
     """
     The model of a record: a dict of its parameters with its 'kind', or any output holding one under
@@ -1514,6 +1728,20 @@ def periodic_orbits(model: Polynomial2, *, steps_per_period: typing.SupportsInt 
     """
 @typing.overload
 def periodic_orbits(model: Polynomial1W, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> list:
+    """
+    All period-1 orbits found by shooting from the model's guesses, sorted by amplitude. An orbit:
+    {section_point, monodromy, stability, floquet_type, floquet_multipliers (dim x 2: real, imaginary),
+    first_harmonic_amplitude, max_abs_x, residual}.
+    """
+@typing.overload
+def periodic_orbits(model: PythonModel1, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> list:
+    """
+    All period-1 orbits found by shooting from the model's guesses, sorted by amplitude. An orbit:
+    {section_point, monodromy, stability, floquet_type, floquet_multipliers (dim x 2: real, imaginary),
+    first_harmonic_amplitude, max_abs_x, residual}.
+    """
+@typing.overload
+def periodic_orbits(model: PythonModel2, *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> list:
     """
     All period-1 orbits found by shooting from the model's guesses, sorted by amplitude. An orbit:
     {section_point, monodromy, stability, floquet_type, floquet_multipliers (dim x 2: real, imaginary),
@@ -1655,6 +1883,36 @@ def quasipotential(model: Polynomial1W, direction: str = 'high_to_low', *, metho
     ValueError when the model is not bistable there or not two-dimensional.
     """
 @typing.overload
+def quasipotential(model: PythonModel1, direction: str = 'high_to_low', *, method: str = 'both', steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, launch_level: typing.SupportsFloat | typing.SupportsIndex = 1e-08, grid: typing.SupportsInt | typing.SupportsIndex = 256, prefactor: bool = True, sigma: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], progress: typing.Any = None) -> dict:
+    """
+    The quasipotential barrier U from the start attractor ('high_to_low': the high one) to the saddle
+    orbit at model.Omega, in the convention dv = f dt + sigma dW, S = 1/2 int (v' - f)^2 dt,
+    rate ~ C exp(-U / sigma^2): the quasipotential command's record of one direction {direction, Omega,
+    barrier, start, destination, saddle, shooting, direct, relative_difference}, its settings, and the
+    paths {shooting, direct} (each {t, x, v, u, action}). method 'shooting' is the action plot, 'direct' the minimisation
+    of the x-only action over a growing horizon, 'both' runs both and 'barrier' is the lower.
+    With the action plot, 'prefactor' holds the rate from theory, lambda = C exp(-U / sigma^2) per period
+    ({C, fluctuation, multiplier, exponent, closest, spread, cycling, launch_angle, launch_phase, seconds}),
+    and 'predicted' the rate at each `sigma` [{sigma, rate_per_period, difficulty, asymptotic}]; where C could
+    not be computed, 'prefactor_failure' says why.
+    ValueError when the model is not bistable there or not two-dimensional.
+    """
+@typing.overload
+def quasipotential(model: PythonModel2, direction: str = 'high_to_low', *, method: str = 'both', steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, launch_level: typing.SupportsFloat | typing.SupportsIndex = 1e-08, grid: typing.SupportsInt | typing.SupportsIndex = 256, prefactor: bool = True, sigma: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], progress: typing.Any = None) -> dict:
+    """
+    The quasipotential barrier U from the start attractor ('high_to_low': the high one) to the saddle
+    orbit at model.Omega, in the convention dv = f dt + sigma dW, S = 1/2 int (v' - f)^2 dt,
+    rate ~ C exp(-U / sigma^2): the quasipotential command's record of one direction {direction, Omega,
+    barrier, start, destination, saddle, shooting, direct, relative_difference}, its settings, and the
+    paths {shooting, direct} (each {t, x, v, u, action}). method 'shooting' is the action plot, 'direct' the minimisation
+    of the x-only action over a growing horizon, 'both' runs both and 'barrier' is the lower.
+    With the action plot, 'prefactor' holds the rate from theory, lambda = C exp(-U / sigma^2) per period
+    ({C, fluctuation, multiplier, exponent, closest, spread, cycling, launch_angle, launch_phase, seconds}),
+    and 'predicted' the rate at each `sigma` [{sigma, rate_per_period, difficulty, asymptotic}]; where C could
+    not be computed, 'prefactor_failure' says why.
+    ValueError when the model is not bistable there or not two-dimensional.
+    """
+@typing.overload
 def quasipotential_curve(model: Duffing, *, count: typing.SupportsInt | typing.SupportsIndex = 20, method: str = 'direct', progress: typing.Any = None) -> typing.Any:
     """
     Both barriers at `count` frequencies inside the bistable range (between the continuation's jump-down
@@ -1720,6 +1978,22 @@ def quasipotential_curve(model: Polynomial2, *, count: typing.SupportsInt | typi
     """
 @typing.overload
 def quasipotential_curve(model: Polynomial1W, *, count: typing.SupportsInt | typing.SupportsIndex = 20, method: str = 'direct', progress: typing.Any = None) -> typing.Any:
+    """
+    Both barriers at `count` frequencies inside the bistable range (between the continuation's jump-down
+    and jump-up folds, ends excluded), by one method: 'direct' (the default, and the robust one) or
+    'shooting': {Omega, high_to_low, low_to_high, jump_down, jump_up, method, seconds}. progress(done,
+    count) counts finished frequencies; Ctrl-C stops the run.
+    """
+@typing.overload
+def quasipotential_curve(model: PythonModel1, *, count: typing.SupportsInt | typing.SupportsIndex = 20, method: str = 'direct', progress: typing.Any = None) -> typing.Any:
+    """
+    Both barriers at `count` frequencies inside the bistable range (between the continuation's jump-down
+    and jump-up folds, ends excluded), by one method: 'direct' (the default, and the robust one) or
+    'shooting': {Omega, high_to_low, low_to_high, jump_down, jump_up, method, seconds}. progress(done,
+    count) counts finished frequencies; Ctrl-C stops the run.
+    """
+@typing.overload
+def quasipotential_curve(model: PythonModel2, *, count: typing.SupportsInt | typing.SupportsIndex = 20, method: str = 'direct', progress: typing.Any = None) -> typing.Any:
     """
     Both barriers at `count` frequencies inside the bistable range (between the continuation's jump-down
     and jump-up folds, ends excluded), by one method: 'direct' (the default, and the robust one) or
@@ -1852,6 +2126,34 @@ def rare_event_rate(model: Polynomial1W, sigma: typing.SupportsFloat | typing.Su
     runs}), iterations, trajectories, steps, steps_integrated, runs (the finished ones, one record each),
     interrupted, wall_seconds.
     """
+@typing.overload
+def rare_event_rate(model: PythonModel1, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
+    """
+    Escape rate by adaptive multilevel splitting: escape_rate's summary. Releases the GIL; progress(done,
+    total) counts runs; Ctrl-C raises KeyboardInterrupt carrying the finished runs' summary as its .result.
+    
+    Keys: settings {version, method, model, period, sigma, scheme, dt_requested,
+    steps_per_period_requested, dt_eff, steps_per_period, seed, rng, start, score, start_level, replicas,
+    kill, runs, first_run, burn_in, max_iterations, max_steps}, problem, start_set {rule, covariance,
+    covariance_source, saddle_quasipotential}, rate {rate_per_period, value, standard_error, lower, upper,
+    confidence, runs}, probability, excursion_rate (each {value, standard_error, lower, upper, confidence,
+    runs}), iterations, trajectories, steps, steps_integrated, runs (the finished ones, one record each),
+    interrupted, wall_seconds.
+    """
+@typing.overload
+def rare_event_rate(model: PythonModel2, sigma: typing.SupportsFloat | typing.SupportsIndex, *, score: str = 'distance', replicas: typing.SupportsInt | typing.SupportsIndex = 200, kill: typing.SupportsInt | typing.SupportsIndex = 10, runs: typing.SupportsInt | typing.SupportsIndex = 10, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], start_level: typing.SupportsFloat | typing.SupportsIndex = 1.0, burn_in: typing.SupportsInt | typing.SupportsIndex = -1, first_run: typing.SupportsInt | typing.SupportsIndex = 0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 10000000, max_periods: typing.SupportsInt | typing.SupportsIndex = 10000000, capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, progress: typing.Any = None) -> dict:
+    """
+    Escape rate by adaptive multilevel splitting: escape_rate's summary. Releases the GIL; progress(done,
+    total) counts runs; Ctrl-C raises KeyboardInterrupt carrying the finished runs' summary as its .result.
+    
+    Keys: settings {version, method, model, period, sigma, scheme, dt_requested,
+    steps_per_period_requested, dt_eff, steps_per_period, seed, rng, start, score, start_level, replicas,
+    kill, runs, first_run, burn_in, max_iterations, max_steps}, problem, start_set {rule, covariance,
+    covariance_source, saddle_quasipotential}, rate {rate_per_period, value, standard_error, lower, upper,
+    confidence, runs}, probability, excursion_rate (each {value, standard_error, lower, upper, confidence,
+    runs}), iterations, trajectories, steps, steps_integrated, runs (the finished ones, one record each),
+    interrupted, wall_seconds.
+    """
 def read_sweep(path: str, *, f_n: typing.SupportsFloat | typing.SupportsIndex = 20.0, a_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, frequency_column: str = '', frequency_unit: str = '', amplitude_column: str = '', amplitude_unit: str = '', branch_column: str = '', direction_column: str = '', order_column: str = '') -> typing.Any:
     """
     A sweep CSV as arrays: {omega, amplitude (divided by a_p), sign (the branch: +1 high, -1 low), a_p,
@@ -1910,6 +2212,18 @@ def replay_trial(model: Polynomial2, sigma: typing.SupportsFloat | typing.Suppor
     """
 @typing.overload
 def replay_trial(model: Polynomial1W, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
+    """
+    One trial alone, bit for bit as in run_ensemble, with its section point after every period:
+    {trial, outcome, periods, section_points (periods x dim), state_names}.
+    """
+@typing.overload
+def replay_trial(model: PythonModel1, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
+    """
+    One trial alone, bit for bit as in run_ensemble, with its section point after every period:
+    {trial, outcome, periods, section_points (periods x dim), state_names}.
+    """
+@typing.overload
+def replay_trial(model: PythonModel2, sigma: typing.SupportsFloat | typing.SupportsIndex, trial: typing.SupportsInt | typing.SupportsIndex, *, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> dict:
     """
     One trial alone, bit for bit as in run_ensemble, with its section point after every period:
     {trial, outcome, periods, section_points (periods x dim), state_names}.
@@ -2095,6 +2409,46 @@ def run_ensemble(model: Polynomial1W, sigma: typing.SupportsFloat | typing.Suppo
     attractors of the landscape (to: default every other stable orbit).
     """
 @typing.overload
+def run_ensemble(model: PythonModel1, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
+    """
+    Monte Carlo escape trials: escape_mc's summary and its per-trial table under 'trials'. Releases the
+    GIL; progress(done, total) is called in trial-periods a few times a second; Ctrl-C stops the run and
+    raises KeyboardInterrupt carrying the partial result as its .result.
+    
+    Keys: settings {version, model, period, sigma, scheme, dt_requested, dt_eff, steps_per_period,
+    periods, trials, first_trial, seed, rng, start, to, tail_start}, problem {start, to, attractors
+    {<orbit name>: orbit}, landscape, escape_criterion {rule, destination, capture_center,
+    capture_radius, capture_check, destinations [{name, capture_center, capture_radius,
+    capture_check}], divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
+    lower_quartile, upper_quartile (each {probability, reached, value, lower, upper}), escape_rate
+    {rate_per_period, lower, upper, confidence, tail_start, events, exposure[, undefined]},
+    survival_kaplan_meier {time, survival, std_error, at_risk, events}, survival_resampled {time, mean,
+    std_dev, bin_size, draws}}, destinations [{name, escaped, share, share_lower, share_upper,
+    escape_rate, cumulative_incidence {time, incidence}}], interrupted, wall_seconds; and trials
+    {trial, outcome, periods, destination, <state names>} (escape_mc's CSV). start and to name
+    attractors of the landscape (to: default every other stable orbit).
+    """
+@typing.overload
+def run_ensemble(model: PythonModel2, sigma: typing.SupportsFloat | typing.SupportsIndex, *, trials: typing.SupportsInt | typing.SupportsIndex = 200, periods: typing.SupportsInt | typing.SupportsIndex = 5000, dt: typing.SupportsFloat | typing.SupportsIndex = 0.0, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 128, scheme: str = 'ou-strang', seed: typing.SupportsInt | typing.SupportsIndex = 1, threads: typing.SupportsInt | typing.SupportsIndex = 0, start: str = 'high', to: collections.abc.Sequence[str] = [], capture_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, divergence_bound: typing.SupportsFloat | typing.SupportsIndex = 10.0, first_trial: typing.SupportsInt | typing.SupportsIndex = 0, tail_start: typing.SupportsFloat | typing.SupportsIndex = -1.0, progress: typing.Any = None) -> dict:
+    """
+    Monte Carlo escape trials: escape_mc's summary and its per-trial table under 'trials'. Releases the
+    GIL; progress(done, total) is called in trial-periods a few times a second; Ctrl-C stops the run and
+    raises KeyboardInterrupt carrying the partial result as its .result.
+    
+    Keys: settings {version, model, period, sigma, scheme, dt_requested, dt_eff, steps_per_period,
+    periods, trials, first_trial, seed, rng, start, to, tail_start}, problem {start, to, attractors
+    {<orbit name>: orbit}, landscape, escape_criterion {rule, destination, capture_center,
+    capture_radius, capture_check, destinations [{name, capture_center, capture_radius,
+    capture_check}], divergence_bound}}, statistics {trials, escaped, censored, diverged, median_escape_period,
+    lower_quartile, upper_quartile (each {probability, reached, value, lower, upper}), escape_rate
+    {rate_per_period, lower, upper, confidence, tail_start, events, exposure[, undefined]},
+    survival_kaplan_meier {time, survival, std_error, at_risk, events}, survival_resampled {time, mean,
+    std_dev, bin_size, draws}}, destinations [{name, escaped, share, share_lower, share_upper,
+    escape_rate, cumulative_incidence {time, incidence}}], interrupted, wall_seconds; and trials
+    {trial, outcome, periods, destination, <state names>} (escape_mc's CSV). start and to name
+    attractors of the landscape (to: default every other stable orbit).
+    """
+@typing.overload
 def shoot(model: Duffing, guess: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
     """
     Newton on the period map from a section point: the orbit (as periodic_orbits gives them), or None if
@@ -2144,6 +2498,18 @@ def shoot(model: Polynomial2, guess: collections.abc.Sequence[typing.SupportsFlo
     """
 @typing.overload
 def shoot(model: Polynomial1W, guess: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    Newton on the period map from a section point: the orbit (as periodic_orbits gives them), or None if
+    it does not converge.
+    """
+@typing.overload
+def shoot(model: PythonModel1, guess: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
+    """
+    Newton on the period map from a section point: the orbit (as periodic_orbits gives them), or None if
+    it does not converge.
+    """
+@typing.overload
+def shoot(model: PythonModel2, guess: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], *, steps_per_period: typing.SupportsInt | typing.SupportsIndex = 2048) -> typing.Any:
     """
     Newton on the period map from a section point: the orbit (as periodic_orbits gives them), or None if
     it does not converge.

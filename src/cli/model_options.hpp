@@ -31,7 +31,10 @@ void add_parameter(CLI::App& app, const std::string& names, S& model, std::size_
 // first: its parameters are the options.
 template <class S>
 void add_model_options(CLI::App& app, S& model, const ModelFile& file) {
-  if constexpr (is_runtime_model<S>) {
+  if constexpr (is_function_model<S>::value) {
+    throw std::invalid_argument(std::string(S::kind) + " is a model from a Python function: run it from Python "
+                                "(escapade.python_model)");
+  } else if constexpr (is_runtime_model<S>) {
     if (file.path.empty())
       throw std::invalid_argument(std::string(S::kind) + " is a run-time model: give its equations with --model FILE");
     model = model_from_json<S>(file.read(file.path), quote_for_message(file.path, 200));

@@ -6,12 +6,19 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace escapade {
 
 template <class S>
 nlohmann::json to_json(const S& m) {
-  if constexpr (is_runtime_model<S>) {
+  if constexpr (is_function_model<S>::value) {
+    // The record the Python side made (the function's name, its source, the jit), with the run's values.
+    nlohmann::json j = nlohmann::json::parse(m.spec().record);
+    j["parameters"] = nlohmann::json::object();
+    for (std::size_t i = 0; i < parameter_count(m); ++i) j["parameters"][parameter_info(m, i).name] = parameter_value(m, i);
+    return j;
+  } else if constexpr (is_runtime_model<S>) {
     std::vector<double> values;
     for (std::size_t i = 0; i < parameter_count(m); ++i) values.push_back(parameter_value(m, i));
     return polynomial_json(m.spec(), values);
@@ -46,7 +53,13 @@ template <class S>
 S model_from_json(const nlohmann::json& record, const std::string& source, S model, bool every_parameter) {
   const nlohmann::json& m = model_object(record);
   if (!m.is_object()) throw std::invalid_argument(source + ": a model is a JSON object of its parameters");
-  if constexpr (is_runtime_model<S>) {
+  if constexpr (is_function_model<S>::value) {
+    // A function model is rebuilt from its function; a dict here only changes parameter values.
+    if (m.contains("kind"))
+      throw std::invalid_argument(source + ": a " + S::kind + " model is a Python function; rebuild it with "
+                                  "escapade.python_model(function, **record['model'])");
+    (void)every_parameter;
+  } else if constexpr (is_runtime_model<S>) {
     // The equations with their parameters, or (no "kind") parameter values for the model given.
     if (m.contains("kind")) {
       if (!is_polynomial_model(m) || polynomial_kind(m, source) != S::kind)

@@ -2,16 +2,29 @@
 // The models escapade ships, one registration line each: the library is explicitly instantiated
 // for every model listed here, and the commands (--system KIND) and Python take them by kind.
 // Adding a model is its header and one line below.
+//
+// A build for one model of a user's own (CMake -DESCAPADE_USER_MODEL=Type
+// -DESCAPADE_USER_MODEL_HEADER=path, docs/howto/new_model.md) instantiates the library for the
+// paper's Duffing, which the commands' defaults and system identification use, and that model only.
 #include "escapade/models/duffing.hpp"
 #include "escapade/models/duffing_array.hpp"
 #include "escapade/models/filtered_noise.hpp"
 #include "escapade/models/helmholtz.hpp"
+#include "escapade/models/function_model.hpp"
 #include "escapade/models/polynomial.hpp"
+#ifdef ESCAPADE_USER_MODEL_HEADER
+#include ESCAPADE_USER_MODEL_HEADER
+#endif
 
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#ifdef ESCAPADE_USER_MODEL
+#define ESCAPADE_MODELS(X) \
+  X(Duffing)               \
+  X(ESCAPADE_USER_MODEL)
+#else
 #define ESCAPADE_MODELS(X) \
   X(Duffing)               \
   X(DuffingOU)             \
@@ -21,7 +34,10 @@
   X(DuffingArray3)         \
   X(Polynomial1)           \
   X(Polynomial2)           \
-  X(Polynomial1W)
+  X(Polynomial1W)           \
+  X(PythonModel1)           \
+  X(PythonModel2)
+#endif
 
 namespace escapade {
 
@@ -29,6 +45,9 @@ namespace escapade {
 using Polynomial1 = Polynomial<1, 0>;
 using Polynomial2 = Polynomial<2, 0>;
 using Polynomial1W = Polynomial<1, 1>;
+// The function model's (models/function_model.hpp): accelerations from a Python function.
+using PythonModel1 = FunctionModel<1>;
+using PythonModel2 = FunctionModel<2>;
 
 template <class S>
 struct ModelTag {
