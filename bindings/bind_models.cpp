@@ -72,8 +72,8 @@ void bind_model_common(py::class_<S>& c, const char* name) {
       },
       py::arg("other"));
   // Pickled as (the class, (its dict,)): every protocol, 0 and 1 included, rebuilds it by calling
-  // the class on the dict (pybind11's own pickle support needs protocol 2). A function model is
-  // rebuilt from its function (escapade._python_model does).
+  // the class on the dict (pybind11's own pickle support needs protocol 2). A function model does
+  // not pickle (its function is not data): python_model(f, **record["model"]) rebuilds it.
   if constexpr (!is_function_model<S>::value)
     c.def("__reduce__", [](const py::object& self) {
       return py::make_tuple(py::type::of(self), py::make_tuple(to_python(to_json(self.cast<const S&>()))));

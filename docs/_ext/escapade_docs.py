@@ -192,7 +192,8 @@ class ModelSchema(SphinxDirective):
         schema = json.loads((SCHEMAS / "escape_mc_summary.schema.json").read_text())["$defs"]["model"]
         out = [nodes.paragraph(text=schema["description"])]
         for branch in schema["oneOf"]:
-            kind = branch["properties"]["kind"]["const"]
+            k = branch["properties"]["kind"]
+            kind = k["const"] if "const" in k else ", ".join(k["enum"])
             out.append(nodes.rubric(text=f"kind: {kind}"))
             out.append(nodes.paragraph(text=branch["properties"]["kind"]["description"]))
             items = nodes.bullet_list()

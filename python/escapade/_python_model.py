@@ -40,7 +40,8 @@ class FunctionOwner:
 
 
 def _argument_sources(function, states, parameters):
-    """For each argument of the function, in order: ("y", i), ("theta",) or ("p", j)."""
+    """For each argument of the function the model passes (by name: one with a default that names
+    nothing keeps its default): ("y", i, name), ("theta", 0, name) or ("p", j, name)."""
     try:
         signature = inspect.signature(getattr(function, "py_func", function))
     except (TypeError, ValueError) as e:
@@ -49,12 +50,14 @@ def _argument_sources(function, states, parameters):
     for name, arg in signature.parameters.items():
         if arg.kind in (arg.VAR_POSITIONAL, arg.VAR_KEYWORD):
             raise ValueError("the acceleration function names each argument it reads (no *args or **kwargs)")
+        if arg.kind == arg.POSITIONAL_ONLY:
+            raise ValueError(f"the acceleration function's argument {name!r} is positional-only; each is passed by name")
         if name in states:
-            sources.append(("y", states.index(name)))
+            sources.append(("y", states.index(name), name))
         elif name == "theta":
-            sources.append(("theta",))
+            sources.append(("theta", 0, name))
         elif name in parameters:
-            sources.append(("p", parameters.index(name)))
+            sources.append(("p", parameters.index(name), name))
         elif arg.default is not arg.empty:
             continue
         else:
@@ -69,15 +72,16 @@ def _numba_callable(function, sources, dim, dof, npar):
     from numba import types
 
     user = function if hasattr(function, "py_func") else numba.njit(function)
-    args = ", ".join("y[%d]" % s[1] if s[0] == "y" else "theta" if s[0] == "theta" else "p[%d]" % s[1]
+    args = ", ".join("%s=%s" % (s[2], "y[%d]" % s[1] if s[0] == "y" else "theta" if s[0] == "theta" else "p[%d]" % s[1])
                      for s in sources)
     body = [f"def _call(y_ptr, theta, p_ptr, out_ptr):",
             f"    y = carray(y_ptr, ({dim},))",
             f"    p = carray(p_ptr, ({max(npar, 1)},))",
-            f"    out = carray(out_ptr, ({dof},))",
-            f"    r = user({args})"]
+            f"    out = carray(out_ptr, ({dof},))"]
+    # NaN first: a numba function that raises returns from the cfunc without writing its result.
+    body += [f"    out[{i}] = nan" for i in range(dof)] + [f"    r = user({args})"]
     body += ["    out[0] = r"] if dof == 1 else [f"    out[{i}] = r[{i}]" for i in range(dof)]
-    namespace = {"carray": numba.carray, "user": user}
+    namespace = {"carray": numba.carray, "user": user, "nan": math.nan}
     exec("\n".join(body), namespace)  # noqa: S102 (the text is ours: indices into the state and parameters)
     signature = types.void(types.CPointer(types.float64), types.float64, types.CPointer(types.float64),
                            types.CPointer(types.float64))
@@ -89,15 +93,21 @@ def _interpreted_callable(owner, sources, dof):
     """A ctypes callback calling the function in the interpreter; an exception is kept on the owner
     and the accelerations are NaN (the run stops the trial, and the wrapper raises it)."""
     function = owner.function
+    dim = 2 * dof
 
     def call(y, theta, p, out):
         try:
-            r = function(*[y[s[1]] if s[0] == "y" else theta if s[0] == "theta" else p[s[1]] for s in sources])
+            if not all(math.isfinite(y[i]) for i in range(dim)):
+                raise OverflowError  # a run-away trajectory: NaN, the engine's divergence, no error of the model's
+            r = function(**{s[2]: y[s[1]] if s[0] == "y" else theta if s[0] == "theta" else p[s[1]] for s in sources})
             if dof == 1:
                 out[0] = float(r)
             else:
                 for i in range(dof):
                     out[i] = float(r[i])
+        except OverflowError:  # as numba's float arithmetic gives inf: the trajectory ran away
+            for i in range(dof):
+                out[i] = math.nan
         except BaseException as e:  # noqa: BLE001 (a callback must not let anything through to C)
             if owner.error is None:
                 owner.error = e
@@ -135,6 +145,10 @@ def python_model(acceleration, *, parameters, coordinates=("x",), velocities=Non
     in the interpreter with a SlowModelWarning; True requires numba; False always interprets.
     A record's model rebuilds with ``python_model(function, **record["model"])``.
     """
+    if jit in ("numba", "python"):  # a record's value (python_model(f, **record["model"])): numba where it can
+        jit = None if jit == "numba" else False
+    elif jit is not None and not isinstance(jit, bool):
+        raise ValueError(f"jit is None, True or False (or a record's 'numba' or 'python'), not {jit!r}")
     if not callable(acceleration):
         raise TypeError("the acceleration is a function a(states..., theta, parameters...)")
     coordinates = list(coordinates if not isinstance(coordinates, str) else [coordinates])
@@ -183,13 +197,14 @@ def python_model(acceleration, *, parameters, coordinates=("x",), velocities=Non
             raise ValueError("response_range is (low, high), 0 < low < high")
     sources = _argument_sources(acceleration, states, names)
     for key in record:
-        if key not in ("kind", "function", "source", "jit"):
+        if key not in ("kind", "function", "source"):
             raise ValueError(f"{key!r} is not a keyword of python_model")
 
     # One call in Python first: a wrong return shape or a failure is one clear error, not a NaN run.
     probe = [0.0] * (2 * dof)
     try:
-        r = acceleration(*[probe[s[1]] if s[0] == "y" else 0.0 if s[0] == "theta" else values[s[1]] for s in sources])
+        r = acceleration(**{s[2]: probe[s[1]] if s[0] == "y" else 0.0 if s[0] == "theta" else values[s[1]]
+                            for s in sources})
         r = np.asarray(r, dtype=float).reshape(-1)
     except Exception as e:  # noqa: BLE001
         raise ValueError(f"the acceleration function fails at the origin: {type(e).__name__}: {e}") from e

@@ -66,10 +66,19 @@ TEST_CASE("A function model of the paper's Duffing has its rates, Jacobian, orbi
   }
   CHECK((f.linear_part() - d.linear_part()).norm() < 1e-8);  // the phase average cancels the forcing
   CHECK(f.diffusion() == d.diffusion());
-  // Omega set as the member (as the frequency sweeps do) reaches the function's parameters.
-  PythonModel1 g = f;
+  // Omega set as the member (as the frequency sweeps do) or as a parameter reaches the function,
+  // and so does every other parameter: a function that returns Omega + 10 beta.
+  auto spec = std::make_shared<FunctionModelSpec>(f.spec());
+  spec->acceleration = [](const double*, double, const double* p, double* a) { a[0] = p[4] + 10.0 * p[2]; };
+  PythonModel1 g(spec);
+  const PythonModel1::State y0(0.1, 0.2);
+  CHECK(drift(g, 0.0, y0)[1] == 0.9 + 10.0 * -0.48);
   g.Omega = 1.1;
-  CHECK(get_parameter(g, "Omega") == 1.1);
+  CHECK(drift(g, 0.0, y0)[1] == 1.1 + 10.0 * -0.48);
+  set_parameter_value(g, 4, 1.3);
+  set_parameter_value(g, 2, 0.25);
+  CHECK(drift(g, 0.0, y0)[1] == 1.3 + 10.0 * 0.25);
+  CHECK(get_parameter(g, "Omega") == 1.3);
 
   const EscapeProblem<Duffing> pd = make_escape_problem(d);
   const EscapeProblem<PythonModel1> pf = make_escape_problem(f);

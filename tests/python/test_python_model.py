@@ -59,8 +59,8 @@ def test_a_python_duffing_has_the_compiled_drift_orbits_and_trials():
     jsonschema.Draft202012Validator(branch).validate(json.loads(json.dumps(rec, default=lambda a: a.tolist())))
     with pytest.raises(ValueError, match="python_model"):
         escapade.model_from_dict(rec)
-    again = escapade.python_model(beam, **{k: v for k, v in rec.items() if k != "jit"})
-    assert again == m and again.replace(eta=0.01).eta == 0.01
+    again = escapade.python_model(beam, **rec)  # as the docs say, the record's "jit" included
+    assert again == m and again.function_owner.jit == "numba" and again.replace(eta=0.01).eta == 0.01
     # The quasipotential (the action plot) through the function's finite-difference Jacobian:
     # 2e-9 apart when measured.
     qm = escapade.quasipotential(m, method="shooting", prefactor=False, progress=False)
@@ -143,6 +143,16 @@ def test_a_function_numba_cannot_compile_falls_back_with_a_warning():
     assert m.drift(0.0, [0.5, 0.1])[1] == pytest.approx(0.01 - 0.5 - 0.005)
     with pytest.raises(ValueError, match="numba cannot compile"):
         escapade.python_model(dict_force, parameters=dict(F=0.01, Omega=0.9), jit=True)
+
+
+def test_arguments_pass_by_name_and_defaults_that_name_nothing_stay():
+    def f(x, v, theta, k=2.0, F=0.1, eta=0.0):
+        return F * math.cos(theta) - k * x - eta * v
+    for jit in (True, False):
+        m = escapade.python_model(f, parameters={"F": 0.3, "eta": 0.5, "Omega": 1.0}, jit=jit)
+        assert m.drift(0.0, [0.25, 0.5])[1] == pytest.approx(0.3 - 2.0 * 0.25 - 0.5 * 0.5, rel=1e-15)
+        rec = m.to_dict()
+        assert escapade.python_model(f, **rec).function_owner.jit == ("numba" if jit else "python")
 
 
 @pytest.mark.parametrize("call, message", [

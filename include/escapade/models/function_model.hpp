@@ -151,7 +151,7 @@ struct FunctionModel {
   }
 
  private:
-  static constexpr int phases = 8;  // averages over theta: exact for harmonics 1 .. 7
+  static constexpr int phases = 8;  // averages exact for harmonics 1 .. 7, the first harmonic up to the 6th
 
   State rates_at(double theta, const State& x) const {
     State dy;

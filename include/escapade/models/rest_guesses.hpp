@@ -88,7 +88,7 @@ Eigen::Matrix<double, Dim, 1> linear_forced_response(const Eigen::Matrix<double,
 // Phase-0 guesses from the rest states: each stable one, its linear response and larger copies of
 // it (a strongly nonlinear branch lies further out), and a polar grid in each coordinate's
 // (q_i, q_i' / Omega) plane about it, out to the nearest hilltop (past which trajectories run away)
-// or, with none, to twice the larger of 1 and the linear response: a branch far from the linear
+// or, with none, to the larger of 2 and four times the linear response: a branch far from the linear
 // one lies off its direction (a well of its own, a resonance of another harmonic). A model adds
 // settled_guesses of these.
 template <int Dof, int Dim, class F0, class J0, class B>
