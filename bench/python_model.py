@@ -1,7 +1,8 @@
 """A Python model's cost per step beside the compiled model's, in one run: the paper's Duffing as
 the compiled `duffing`, as the run-time polynomial, as a Python function compiled by numba and as
 the same function interpreted (escapade.python_model). The same Monte Carlo for each (from the
-high attractor, sigma = 0.0045, 128 steps a period), timed less the set-up; the interpreted
+high attractor, sigma = 0.0015, where no trial escapes in the run; 1024 steps a period for
+Euler-Maruyama, 128 for ou-strang), timed less the set-up; the interpreted
 function's cost per call through the engine, from one orbit solve (its set-up alone takes
 minutes). Ratios are the figures to read (the machine is shared and noisy).
 
@@ -18,6 +19,8 @@ import numpy as np
 import escapade
 
 PAPER = dict(eta=0.009, alpha=1.0, beta=-0.48, F=0.007, Omega=0.9)
+SIGMA = 0.0015
+STEPS = {"euler-maruyama": 1024, "ou-strang": 128}  # the explicit scheme is unstable at 128
 
 
 def beam(x, v, theta, eta, alpha, beta, F):
@@ -25,19 +28,21 @@ def beam(x, v, theta, eta, alpha, beta, F):
 
 
 def ns_per_step(model, trials, periods, scheme, threads, repeats):
-    kw = dict(trials=trials, periods=periods, seed=1, progress=False, scheme=scheme, steps_per_period=128,
+    kw = dict(trials=trials, periods=periods, seed=1, progress=False, scheme=scheme, steps_per_period=STEPS[scheme],
               threads=threads)
-    escapade.run_ensemble(model, 0.0045, **dict(kw, trials=min(trials, 4), periods=2))  # set-up, warm
+    escapade.run_ensemble(model, SIGMA, **dict(kw, trials=min(trials, 4), periods=2))  # set-up, warm
     best = math.inf
     for _ in range(repeats):
         t0 = time.perf_counter()
-        escapade.run_ensemble(model, 0.0045, **kw)
+        r = escapade.run_ensemble(model, SIGMA, **kw)
         t1 = time.perf_counter()
-        # The set-up alone (the orbit search), subtracted: a run of no steps.
-        escapade.run_ensemble(model, 0.0045, **dict(kw, periods=1, trials=1))
+        if any(o != "censored" for o in r["trials"]["outcome"]):
+            raise RuntimeError("a trial escaped or diverged: the steps are not trials x periods x steps")
+        # The set-up alone (the orbit search), subtracted: a run of one step a trial.
+        escapade.run_ensemble(model, SIGMA, **dict(kw, periods=1, trials=1))
         t2 = time.perf_counter()
         best = min(best, (t1 - t0) - (t2 - t1))
-    return 1e9 * best / (trials * periods * 128)
+    return 1e9 * best / (trials * periods * STEPS[scheme])
 
 
 def interpreted_ns_per_call(model, counter, point):
@@ -69,7 +74,7 @@ def main():
     for scheme in ("euler-maruyama", "ou-strang"):
         base = None
         for name, model in models:
-            ns = ns_per_step(model, 64, 2000, scheme, args.threads, 3)
+            ns = ns_per_step(model, 128, 4000 * 128 // STEPS[scheme], scheme, args.threads, 3)
             base = base or ns
             rows.append({"model": name, "scheme": scheme, "threads": args.threads, "ns_per_step": ns,
                          "ratio_to_compiled": ns / base})

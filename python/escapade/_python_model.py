@@ -233,7 +233,7 @@ def python_model(acceleration, *, parameters, coordinates=("x",), velocities=Non
         address, owner.callable = _interpreted_callable(owner, sources, dof)
         if jit is None:
             warnings.warn(f"escapade: {getattr(acceleration, '__name__', 'the model')} runs in the Python "
-                          f"interpreter ({why}): about a thousand times slower than compiled, minutes "
+                          f"interpreter ({why}): hundreds of times slower than compiled, minutes "
                           "for one landscape; see docs/howto/new_model.md (pip install numba, or "
                           "escapade.polynomial)",
                           SlowModelWarning, stacklevel=2)
