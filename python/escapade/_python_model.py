@@ -66,6 +66,11 @@ def _argument_sources(function, states, parameters):
     return sources
 
 
+def _arguments(sources, y, theta, p):
+    """The keyword arguments of one call: each source's state, theta or parameter."""
+    return {name: y[i] if kind == "y" else theta if kind == "theta" else p[i] for kind, i, name in sources}
+
+
 def _numba_callable(function, sources, dim, dof, npar):
     """A numba cfunc calling the function: (its address, the cfunc)."""
     import numba
@@ -99,7 +104,7 @@ def _interpreted_callable(owner, sources, dof):
         try:
             if not all(math.isfinite(y[i]) for i in range(dim)):
                 raise OverflowError  # a run-away trajectory: NaN, the engine's divergence, no error of the model's
-            r = function(**{s[2]: y[s[1]] if s[0] == "y" else theta if s[0] == "theta" else p[s[1]] for s in sources})
+            r = function(**_arguments(sources, y, theta, p))
             if dof == 1:
                 out[0] = float(r)
             else:
@@ -203,8 +208,7 @@ def python_model(acceleration, *, parameters, coordinates=("x",), velocities=Non
     # One call in Python first: a wrong return shape or a failure is one clear error, not a NaN run.
     probe = [0.0] * (2 * dof)
     try:
-        r = acceleration(**{s[2]: probe[s[1]] if s[0] == "y" else 0.0 if s[0] == "theta" else values[s[1]]
-                            for s in sources})
+        r = acceleration(**_arguments(sources, probe, 0.0, values))
         r = np.asarray(r, dtype=float).reshape(-1)
     except Exception as e:  # noqa: BLE001
         raise ValueError(f"the acceleration function fails at the origin: {type(e).__name__}: {e}") from e
